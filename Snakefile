@@ -1,0 +1,28 @@
+# micromacro: packing -> DEM shear -> coarse-graining -> fits -> figures.
+# Reads like a table of contents; every rule calls one function of micromacro.pipeline.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+from micromacro.config import validate
+
+validate(config)  # fills defaults; a wrong key, type or range stops here naming the key
+
+
+include: "rules/common.smk"
+include: "rules/packing.smk"
+include: "rules/simulate.smk"
+include: "rules/coarsegrain.smk"
+include: "rules/fit.smk"
+include: "rules/figures.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        FIGURES,
+        TABLES,

@@ -1,0 +1,20 @@
+# Packing generation: one cached packing per scene, reused by every run.
+
+
+rule plane_shear_packing:
+    output:
+        packing="results/packings/plane_shear.h5",
+        perf="results/packings/plane_shear.perf.json",
+    params:
+        scene=stage_params(config, "plane_shear", "packing"),
+        seed=config["seed"],
+    log:
+        "results/logs/packings/plane_shear.log",
+    benchmark:
+        "results/benchmarks/packings/plane_shear.tsv"
+    threads: config["threads"]
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    script:
+        "scripts/rule.py"

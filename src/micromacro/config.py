@@ -1,0 +1,100 @@
+"""Study configuration: load, fill defaults, validate against ``config/schema.yaml``.
+
+The Snakefile calls :func:`validate` on Snakemake's ``config``; tests and the
+command line call :func:`load`. A wrong key, type or range raises
+:class:`ConfigError` whose message starts with the dotted path of the key
+(``plane_shear.contact.kappa: 1 is less than the minimum of 10``).
+"""
+import copy
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+SCHEMA_PATH = Path(__file__).resolve().parents[2] / "config" / "schema.yaml"
+
+
+class ConfigError(ValueError):
+    """A configuration value that the schema rejects; the message names the key."""
+
+
+def _inline_refs(node, defs):
+    """Replace local ``{"$ref": "#/$defs/name"}`` nodes by (copies of) their definition."""
+    if isinstance(node, dict):
+        if "$ref" in node:
+            return _inline_refs(copy.deepcopy(defs[node["$ref"].rsplit("/", 1)[-1]]), defs)
+        return {k: _inline_refs(v, defs) for k, v in node.items() if k != "$defs"}
+    if isinstance(node, list):
+        return [_inline_refs(v, defs) for v in node]
+    return node
+
+
+def _schema():
+    """The schema with its local references inlined (so defaults are reachable)."""
+    with open(SCHEMA_PATH) as fh:
+        schema = yaml.safe_load(fh)
+    return _inline_refs(schema, schema.get("$defs", {}))
+
+
+def _with_defaults(validator_class):
+    """A validator that fills ``default`` values of absent properties before checking them."""
+    check_properties = validator_class.VALIDATORS["properties"]
+
+    def properties(validator, props, instance, schema):
+        if isinstance(instance, dict):
+            for name, sub in props.items():
+                if name not in instance and "default" in sub:
+                    instance[name] = copy.deepcopy(sub["default"])
+        yield from check_properties(validator, props, instance, schema)
+
+    return jsonschema.validators.extend(validator_class, {"properties": properties})
+
+
+def validate(config):
+    """Fill defaults into ``config`` (in place) and validate it; returns it.
+
+    Raises
+    ------
+    ConfigError
+        naming the offending key's dotted path, for the first error found.
+    """
+    schema = _schema()
+    validator = _with_defaults(jsonschema.Draft202012Validator)(schema)
+    errors = sorted(validator.iter_errors(config), key=lambda e: list(e.absolute_path))
+    if errors:
+        err = errors[0]
+        key = ".".join(str(p) for p in err.absolute_path) or "<top level>"
+        if err.validator == "additionalProperties":
+            key = key if key != "<top level>" else "config"
+        raise ConfigError(f"{key}: {err.message}")
+    return config
+
+
+def load(path=None, overrides=None):
+    """Read a YAML config (or start empty), apply ``overrides`` (nested dict), validate."""
+    config = {}
+    if path is not None:
+        with open(path) as fh:
+            config = yaml.safe_load(fh) or {}
+    for key, value in (overrides or {}).items():
+        config[key] = value
+    return validate(config)
+
+
+# Which keys of a scene's section each stage reads: a rule's params hold only
+# these, so Snakemake reruns a stage only when something it uses changed.
+_COMMON = ("grains", "contact", "integration", "width", "height", "solid_fraction", "pressure")
+STAGE_KEYS = {
+    "plane_shear": {
+        "packing": _COMMON + ("packing_time",),
+        "run": _COMMON + ("duration", "series_every", "snapshot_every"),
+        "fields": ("grains", "coarse_grain"),
+        "rheology": ("grains", "pressure", "height", "coarse_grain"),
+    },
+}
+
+
+def stage_params(config, scene, stage):
+    """The part of ``config[scene]`` that ``stage`` depends on (a new dict)."""
+    section = config[scene]
+    return {key: copy.deepcopy(section[key]) for key in STAGE_KEYS[scene][stage]}
