@@ -1,0 +1,42 @@
+"""Config validation: defaults filled, every bad key, type or range named in the error."""
+from pathlib import Path
+
+import pytest
+
+from micromacro.config import ConfigError, load, stage_params, validate
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIGS = [ROOT / "config" / name for name in ("config.yaml", "smoke.yaml", "paper.yaml")]
+
+
+@pytest.mark.parametrize("path", CONFIGS)
+def test_shipped_configs_validate(path):
+    config = load(path)
+    assert config["plane_shear"]["contact"]["kappa"] >= 10
+
+
+def test_defaults_filled_into_empty_config():
+    config = validate({})
+    assert config["seed"] == 20261212
+    assert config["plane_shear"]["coarse_grain"]["kernel"] == "gaussian"
+    assert config["plane_shear"]["velocities"] == [0.5, 1.0, 1.5, 2.0, 2.5]
+
+
+@pytest.mark.parametrize("bad, key", [
+    ({"plane_shear": {"contact": {"kappa": 1}}}, "plane_shear.contact.kappa"),
+    ({"plane_shear": {"kapa": 1}}, "'kapa' was unexpected"),
+    ({"sede": 1}, "'sede' was unexpected"),
+    ({"plane_shear": {"velocities": ["fast"]}}, "plane_shear.velocities.0"),
+    ({"plane_shear": {"coarse_grain": {"kernel": "box"}}}, "plane_shear.coarse_grain.kernel"),
+    ({"threads": 0}, "threads"),
+])
+def test_bad_config_names_the_key(bad, key):
+    with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
+        validate(bad)
+
+
+def test_stage_params_hold_only_what_the_stage_reads():
+    config = load(CONFIGS[0])
+    packing = stage_params(config, "plane_shear", "packing")
+    assert "velocities" not in packing and "duration" not in packing
+    assert stage_params(config, "plane_shear", "run")["duration"] == config["plane_shear"]["duration"]
