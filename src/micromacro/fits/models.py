@@ -47,7 +47,8 @@ class Law:
     guess : callable
         ``guess(y, *x, **fixed) -> tuple`` of initial values in parameter order.
     fixed : mapping of str to float
-        Parameters held fixed unless the caller frees them (a variant of a law).
+        Parameters held fixed by default, making a variant of a law (a caller's
+        ``fix`` may set them to other values).
     needs_fix : tuple of str
         Parameters that a single curve cannot separate from the others: a fit
         leaving them free is reported unreliable.

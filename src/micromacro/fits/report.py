@@ -111,6 +111,29 @@ def _split_fix(law, fix, names):
     return {name: float(value) for name, value in fixed.items()}
 
 
+def _parameters(law, sets, names, fixed):
+    """lmfit Parameters: bounds from the law's hints, start values from each dataset's guess.
+
+    A shared parameter starts at the median of the datasets' guesses.
+    """
+    model = law.model()
+    guesses = []
+    for k, s in enumerate(sets):
+        own = {p: fixed[names[k, p]] for p in law.params if names[k, p] in fixed}
+        guesses.append(model.guess(s["y"], s["x"][0] if len(law.x) == 1 else s["x"], **own))
+    params = lmfit.Parameters()
+    for p in law.params:
+        lo, hi = guesses[0][p].min, guesses[0][p].max
+        for full in dict.fromkeys(names[k, p] for k in range(len(sets))):
+            value = fixed.get(full, float(np.median([g[p].value for k, g in enumerate(guesses) if names[k, p] == full])))
+            if not lo <= value <= hi:
+                raise ValueError(f"fixed {full} = {value:g} is outside its bounds [{lo:g}, {hi:g}]")
+            params.add(full, value=value, min=lo, max=hi, vary=full not in fixed)
+    if not any(p.vary for p in params.values()):
+        raise ValueError(f"nothing to fit: every parameter of {law.name} is fixed")
+    return params
+
+
 def fit_joint(law, datasets, shared=(), fix=None):
     """Fit one law to several datasets at once, some parameters shared.
 
@@ -142,6 +165,7 @@ def fit_joint(law, datasets, shared=(), fix=None):
     if len(weighted) > 1:
         raise ValueError("give yerr for every dataset or for none")
     weighted = weighted.pop()
+    shared = [shared] if isinstance(shared, str) else list(shared)
     unknown = [p for p in shared if p not in law.params]
     if unknown:
         raise ValueError(f"cannot share {unknown}: {law.name} has parameters {', '.join(law.params)}")
@@ -149,23 +173,7 @@ def fit_joint(law, datasets, shared=(), fix=None):
     names = {(k, p): p if p in shared else f"{p}_{s['label']}" for k, s in enumerate(sets) for p in law.params}
     fixed = _split_fix(law, {**law.fixed, **(fix or {})}, names)
 
-    model = law.model()
-    guesses = []
-    for k, s in enumerate(sets):
-        own = {p: fixed[names[k, p]] for p in law.params if names[k, p] in fixed}
-        guesses.append(model.guess(s["y"], s["x"][0] if len(law.x) == 1 else s["x"], **own))
-    params = lmfit.Parameters()
-    for p in law.params:
-        copies = dict.fromkeys(names[k, p] for k in range(len(sets)))
-        for full in copies:
-            values = [g[p].value for k, g in enumerate(guesses) if names[k, p] == full]
-            hint = guesses[0][p]
-            value = fixed.get(full, float(np.median(values)))
-            if not hint.min <= value <= hint.max:
-                raise ValueError(f"fixed {full} = {value:g} is outside its bounds [{hint.min:g}, {hint.max:g}]")
-            params.add(full, value=value, min=hint.min, max=hint.max, vary=full not in fixed)
-    if not any(p.vary for p in params.values()):
-        raise ValueError(f"nothing to fit: every parameter of {law.name} is fixed")
+    params = _parameters(law, sets, names, fixed)
     init = {name: p.value for name, p in params.items()}
 
     def residual(pars):
@@ -216,7 +224,7 @@ def _num(value):
     return float(value) if value is not None and np.isfinite(value) else None
 
 
-def _verdict(law, result, shared):
+def _verdict(law, result, names):
     """Reasons a fit is unreliable (empty when it is reliable)."""
     free = [p for p in result.params.values() if p.vary]
     n, why = result.ndata, []
@@ -239,7 +247,7 @@ def _verdict(law, result, shared):
             if r is not None and abs(r) > MAX_CORRELATION:
                 why.append(f"{a.name} and {b.name} correlate at {r:+.4f}")
     for p in law.needs_fix:
-        if p in shared and result.params[p].vary:
+        if any(result.params[full].vary for (_, base), full in names.items() if base == p):
             why.append(f"{p} is free but {law.name} cannot separate it from the other parameters: fix it")
     return why
 
@@ -260,7 +268,7 @@ class FitReport:
 
     def __post_init__(self):
         self.free = [p for p in self.result.params.values() if p.vary]
-        self.why = _verdict(self.law, self.result, self.shared)
+        self.why = _verdict(self.law, self.result, self.names)
 
     @property
     def reliable(self):
