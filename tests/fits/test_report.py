@@ -49,6 +49,14 @@ def test_too_few_points():
     assert any("5 points for 3 free parameters" in w for w in report.why)
 
 
+@pytest.mark.parametrize("n", [1, 2])
+def test_fewer_points_than_parameters_is_reported_not_raised(n, tmp_path):
+    report = fit("mu_I", np.geomspace(0.01, 0.1, n), np.full(n, 0.3))
+    assert report.why[:2] == [f"{n} points for 3 free parameters (need at least 6)",
+                              "not fitted: fewer points than free parameters"]
+    assert report.write(tmp_path / "r.json")["params"]["mu_s"]["stderr"] is None
+
+
 def test_flat_range_of_I():
     I = np.linspace(0.05, 0.0502, 30)
     y = laws.mu_I(I, 0.15, 0.42, 0.06) + np.random.default_rng(1).normal(0, 0.004, I.size)
@@ -92,7 +100,7 @@ def test_not_converged_is_unreliable():
     params = lmfit.Parameters()
     params.add("mu_s", value=0.15, min=0)
     params["mu_s"].stderr = 0.01
-    result = SimpleNamespace(params=params, ndata=40, success=False, message="too many evaluations")
+    result = SimpleNamespace(params=params, ndata=40, success=False, message="too many evaluations", nfev=2000)
     assert _verdict(LAWS["mu_I"], result, ()) == ["minimiser did not converge: too many evaluations"]
 
 

@@ -157,14 +157,15 @@ def _guess_mu_I(y, I, **_):
 
 
 def _guess_mu_I_soft(y, I, pstar, **_):
-    root = np.sqrt(pstar / max(pstar.max(), np.finfo(float).tiny))
+    pmax = max(pstar.max(), np.finfo(float).tiny)
+    root = np.sqrt(pstar / pmax)  # c = (pmax / pstar0)^(1/2) is scanned over (0, 1)
     (I0, c), (lo, hi) = _scan(
         y,
         lambda I0, c: np.column_stack([(1 - I / (I + I0)) * (1 - c * root), I / (I + I0) * (1 - c * root)]),
         _log_grid(I, n=25),
         np.linspace(0.02, 0.98, 25),
     )
-    return lo, hi, I0, max(pstar.max(), np.finfo(float).tiny) / c**2
+    return lo, hi, I0, pmax / c**2
 
 
 def _guess_power(sign):

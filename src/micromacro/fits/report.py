@@ -183,7 +183,13 @@ def fit_joint(law, datasets, shared=(), fix=None):
             parts.append(r / s["yerr"] if weighted else r)
         return np.concatenate(parts)
 
-    result = lmfit.Minimizer(residual, params, scale_covar=not weighted, nan_policy="raise").minimize(METHOD)
+    n, nvarys = sum(s["y"].size for s in sets), sum(p.vary for p in params.values())
+    if n < nvarys:  # leastsq refuses; report the guess as not fitted
+        result = lmfit.minimizer.MinimizerResult(
+            params=params, ndata=n, nvarys=nvarys, nfev=0, success=False, redchi=None,
+            chisqr=float(np.sum(residual(params) ** 2)), message="not fitted: fewer points than free parameters")
+    else:
+        result = lmfit.Minimizer(residual, params, scale_covar=not weighted, nan_policy="raise").minimize(METHOD)
     return FitReport(law, result, sets, shared, names, init, weighted)
 
 
@@ -231,7 +237,7 @@ def _verdict(law, result, names):
     if n < 2 * len(free):
         why.append(f"{n} points for {len(free)} free parameters (need at least {2 * len(free)})")
     if not result.success:
-        why.append(f"minimiser did not converge: {result.message}")
+        why.append(f"minimiser did not converge: {result.message}" if result.nfev else str(result.message))
     for p in free:
         for b in _at_bound(p):
             why.append(f"{p.name} = {p.value:.6g} sits at its bound {b:g}")
