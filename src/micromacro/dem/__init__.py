@@ -1,0 +1,42 @@
+"""The DEM engine: soft-particle dynamics of 2D disks and 3D spheres.
+
+Public API::
+
+    from micromacro.dem import (Particles, Box, ContactModel, RigidWall, FlatWall, Simulation,
+                                StabilityError, collision_time)
+    p = Particles.create(x, radius, density, rotation=True, group=None)
+    box = Box(lo, hi, periodic=(True, False), le_rate=0.0)
+    cm = ContactModel(kn, kt_ratio=0.5, restitution=0.1, mu=0.4, normal="hooke",
+                      damping="restitution", tangential="coulomb_history")
+    sim = Simulation(p, box, cm, walls=(RigidWall(0, (V, 0), servo_axis=1, servo_force=-P * Lx),),
+                     flat_walls=(), gravity=None, n_c=50, dt=None, skin=0.2, max_overlap=0.1)
+    sim.run(nsteps, every=K, callback=f)      # compiled chunks of K steps, f(sim) between them
+    sim.measure(); sim.snapshot(); state = sim.get_state(); Simulation.from_state(state)
+
+Conventions: 2D masses per unit thickness (``rho pi r^2``), inertia ``m r^2/2`` (disk) and
+``2/5 m r^2`` (sphere); rotation=False removes the rotational degrees of freedom (``omega``
+[n, 0]). Contacts follow :mod:`micromacro.io.snapshot` (force by i on j, branch ``x_j - x_i``
+minimum image, flat-wall contacts ``j = -1 - k``). Stress compressive positive.
+
+Modules, one per concern: :mod:`.state` (particles, box, kernel containers), :mod:`.contacts`
+(slot sub-models, registry, the law of one contact), :mod:`.neighbours` (cell list, half Verlet
+list, history carry), :mod:`.forces` (the chunked pair loop), :mod:`.integrate` (velocity
+Verlet), :mod:`.boundaries` (periodic, Lees–Edwards, rigid and flat walls, gravity),
+:mod:`.measure` (observables), :mod:`.guard` (stability), :mod:`.engine` (the compiled step
+loop), :mod:`.simulation` (the driver), :mod:`.prepare` (dense random packings for tests and
+benchmarks).
+
+Beyond the agreed API: ``Particles.create(..., v=, omega=)``; ``ContactModel(damping="rate",
+gamma_n=, gamma_t=, m_ref=)`` (LAMMPS's per-effective-mass damping); ``Simulation.set_wall_velocity``,
+``set_servo_force``, ``n_builds``, ``le_offset``; extra keys of ``measure()``
+(``kinetic_energy_fluct``, ``elastic_energy``, ``n_flat_contacts``, ``stress_contact``,
+``stress_kinetic``, ``flat_wall_force``).
+"""
+from micromacro.dem.boundaries import FlatWall, RigidWall
+from micromacro.dem.contacts import REGISTRY, ContactModel, collision_time
+from micromacro.dem.guard import StabilityError
+from micromacro.dem.simulation import Simulation
+from micromacro.dem.state import Box, Particles
+
+__all__ = ["Particles", "Box", "ContactModel", "RigidWall", "FlatWall", "Simulation", "StabilityError",
+           "collision_time", "REGISTRY"]

@@ -1,0 +1,211 @@
+"""Pair-force loop over the half Verlet list, split into fixed chunks for race-free threads.
+
+This module owns the hot loop. The half list (pairs ``i < j``) is cut into ``N_CHUNKS`` ranges
+of owners ``i`` holding equal numbers of pairs (:func:`micromacro.dem.neighbours.build_list`);
+chunk ``c`` accumulates into its own buffers ``fbuf[c]`` [n, dim] and ``tbuf[c]`` [n, dr], which
+:func:`micromacro.dem.integrate.second_half` merges in chunk order. The work split does not
+depend on the number of threads, so the bytes of every trajectory are the same for
+``NUMBA_NUM_THREADS=1`` and ``2``. Separate 2D and 3D loops exist because the tangential spring
+(scalar vs vector) and the torque (scalar vs vector) differ; geometry, images and the law's
+slots are shared (:mod:`micromacro.dem.boundaries`, :mod:`micromacro.dem.contacts`).
+"""
+import numpy as np
+from numba import prange
+
+from micromacro.dem.boundaries import image
+from micromacro.dem.contacts import law_2d, law_3d
+from micromacro.kernels import FASTMATH, N_CHUNKS, jit
+
+
+@jit(fastmath=FASTMATH)
+def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
+    U = box.geo[1]
+    rot = ps.om.shape[1] > 0
+    hd = nl.hist.shape[1]
+    ovmax = 0.0
+    for i in range(nl.chunk[c], nl.chunk[c + 1]):
+        xi = ps.x[i, 0]
+        yi = ps.x[i, 1]
+        ri = ps.radius[i]
+        vxi = ps.v[i, 0]
+        vyi = ps.v[i, 1]
+        wi = ri * ps.om[i, 0] if rot else 0.0
+        ci = ps.cinvm[i]
+        fxi = 0.0
+        fyi = 0.0
+        ti = 0.0
+        for p in range(nl.start[i], nl.start[i + 1]):
+            j = nl.j[p]
+            dx, dy, dz, s = image(ps.x[j, 0] - xi, ps.x[j, 1] - yi, 0.0, box, off)
+            rj = ps.radius[j]
+            rs = ri + rj
+            r2 = dx * dx + dy * dy
+            if r2 >= rs * rs:
+                if hd > 0:
+                    nl.hist[p, 0] = 0.0
+                if record:
+                    nl.pf[p, 0] = 0.0
+                    nl.pf[p, 1] = 0.0
+                continue
+            r = np.sqrt(r2)
+            inv = 1.0 / r
+            nx = dx * inv
+            ny = dy * inv
+            delta = rs - r
+            dvx = ps.v[j, 0] - vxi + s * U
+            dvy = ps.v[j, 1] - vyi
+            wsum = wi + rj * ps.om[j, 0] if rot else 0.0
+            sm = ci + ps.cinvm[j]
+            if sm > 0.0:
+                meff = 1.0 / sm
+            else:
+                meff = ps.mass[i] * ps.mass[j] / (ps.mass[i] + ps.mass[j])
+            fn, ft = law_2d(nx, ny, delta, dvx, dvy, wsum, meff, nl.hist, p, model, par, dt)
+            fx = fn * nx - ft * ny
+            fy = fn * ny + ft * nx
+            fb[j, 0] += fx
+            fb[j, 1] += fy
+            fxi -= fx
+            fyi -= fy
+            if rot:
+                tb[j, 0] -= rj * ft
+                ti -= ri * ft
+            q = delta / rs
+            if q > ovmax:
+                ovmax = q
+            if record:
+                nl.pf[p, 0] = fx
+                nl.pf[p, 1] = fy
+        fb[i, 0] += fxi
+        fb[i, 1] += fyi
+        if rot:
+            tb[i, 0] += ti
+    return ovmax
+
+
+@jit(fastmath=FASTMATH)
+def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
+    U = box.geo[1]
+    rot = ps.om.shape[1] > 0
+    hd = nl.hist.shape[1]
+    ovmax = 0.0
+    for i in range(nl.chunk[c], nl.chunk[c + 1]):
+        xi = ps.x[i, 0]
+        yi = ps.x[i, 1]
+        zi = ps.x[i, 2]
+        ri = ps.radius[i]
+        vxi = ps.v[i, 0]
+        vyi = ps.v[i, 1]
+        vzi = ps.v[i, 2]
+        if rot:
+            wxi = ri * ps.om[i, 0]
+            wyi = ri * ps.om[i, 1]
+            wzi = ri * ps.om[i, 2]
+        else:
+            wxi = 0.0
+            wyi = 0.0
+            wzi = 0.0
+        ci = ps.cinvm[i]
+        fxi = 0.0
+        fyi = 0.0
+        fzi = 0.0
+        txi = 0.0
+        tyi = 0.0
+        tzi = 0.0
+        for p in range(nl.start[i], nl.start[i + 1]):
+            j = nl.j[p]
+            dx, dy, dz, s = image(ps.x[j, 0] - xi, ps.x[j, 1] - yi, ps.x[j, 2] - zi, box, off)
+            rj = ps.radius[j]
+            rs = ri + rj
+            r2 = dx * dx + dy * dy + dz * dz
+            if r2 >= rs * rs:
+                if hd > 0:
+                    nl.hist[p, 0] = 0.0
+                    nl.hist[p, 1] = 0.0
+                    nl.hist[p, 2] = 0.0
+                if record:
+                    nl.pf[p, 0] = 0.0
+                    nl.pf[p, 1] = 0.0
+                    nl.pf[p, 2] = 0.0
+                continue
+            r = np.sqrt(r2)
+            inv = 1.0 / r
+            nx = dx * inv
+            ny = dy * inv
+            nz = dz * inv
+            delta = rs - r
+            dvx = ps.v[j, 0] - vxi + s * U
+            dvy = ps.v[j, 1] - vyi
+            dvz = ps.v[j, 2] - vzi
+            if rot:
+                wx = wxi + rj * ps.om[j, 0]
+                wy = wyi + rj * ps.om[j, 1]
+                wz = wzi + rj * ps.om[j, 2]
+            else:
+                wx = 0.0
+                wy = 0.0
+                wz = 0.0
+            sm = ci + ps.cinvm[j]
+            if sm > 0.0:
+                meff = 1.0 / sm
+            else:
+                meff = ps.mass[i] * ps.mass[j] / (ps.mass[i] + ps.mass[j])
+            fn, ftx, fty, ftz = law_3d(nx, ny, nz, delta, dvx, dvy, dvz, wx, wy, wz, meff, nl.hist, p, model, par, dt)
+            fx = fn * nx + ftx
+            fy = fn * ny + fty
+            fz = fn * nz + ftz
+            fb[j, 0] += fx
+            fb[j, 1] += fy
+            fb[j, 2] += fz
+            fxi -= fx
+            fyi -= fy
+            fzi -= fz
+            if rot:
+                # tau = -r n x f_t for both grains
+                cx = ny * ftz - nz * fty
+                cy = nz * ftx - nx * ftz
+                cz = nx * fty - ny * ftx
+                tb[j, 0] -= rj * cx
+                tb[j, 1] -= rj * cy
+                tb[j, 2] -= rj * cz
+                txi -= ri * cx
+                tyi -= ri * cy
+                tzi -= ri * cz
+            q = delta / rs
+            if q > ovmax:
+                ovmax = q
+            if record:
+                nl.pf[p, 0] = fx
+                nl.pf[p, 1] = fy
+                nl.pf[p, 2] = fz
+        fb[i, 0] += fxi
+        fb[i, 1] += fyi
+        fb[i, 2] += fzi
+        if rot:
+            tb[i, 0] += txi
+            tb[i, 1] += tyi
+            tb[i, 2] += tzi
+    return ovmax
+
+
+@jit(parallel=True)
+def pair_forces(ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax):
+    """Accumulate all pair forces into the per-chunk buffers (which must be zero on entry).
+
+    Parameters
+    ----------
+    fbuf : ndarray [N_CHUNKS, n, dim]
+    tbuf : ndarray [N_CHUNKS, n, dr]
+    off : float
+        Current Lees–Edwards shift.
+    record : bool
+        Also store each pair's force (by i on j) in ``nl.pf``.
+    ovmax : ndarray [N_CHUNKS]
+        Out: largest overlap / (r_i + r_j) of each chunk.
+    """
+    dim = ps.x.shape[1]
+    for c in prange(N_CHUNKS):
+        if dim == 2:
+            ovmax[c] = _pairs_2d(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt, record)
+        else:
+            ovmax[c] = _pairs_3d(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt, record)

@@ -1,0 +1,138 @@
+"""Measurements between chunks: energies, contact count, overlap, stress; contact lists.
+
+This module owns the observables computed from the state at the end of a chunk (the pair and
+wall-contact forces of that last step are recorded by the force loop). The stress of the whole
+cell, compressive positive, is (Christoffersen, Mehrabadi & Nemat-Nasser, J. Appl. Mech. 48,
+339 (1981); kinetic part as in the Irving–Kirkwood form)
+
+``sigma_ab = (1/V) [ sum_c f_a^c b_b^c + sum_i m_i dv_a^i dv_b^i ]``
+
+with ``f^c`` the force by i on j, ``b^c = x_j - x_i`` (minimum image) for grain pairs and the
+vector from the grain's centre to the contact point for flat-wall contacts (force by the grain
+on the wall), ``V`` the box area (2D) or volume (3D), the kinetic sum over free grains only, and
+``dv`` the velocity minus the Lees–Edwards streaming profile ``u_x = le_rate (y - y_mid)`` (the lab
+velocity when there is no Lees–Edwards shear).
+"""
+import numpy as np
+
+from micromacro.dem.boundaries import image
+from micromacro.dem.contacts import P_KN, P_KT
+from micromacro.kernels import jit
+
+# indices of the scalar output vector of measure_kernel
+M_KE, M_RKE, M_NC, M_NFC, M_OV, M_EEL, M_KEF = range(7)
+N_MEAS = 8
+
+
+@jit()
+def measure_kernel(ps, nl, box, fl, par, off, out, sig):
+    """Fill ``out`` float64[N_MEAS] (indices ``M_*``) and ``sig`` [dim, dim] (stress * V, unnormalised)."""
+    n, dim = ps.x.shape
+    dr = ps.om.shape[1]
+    hd = nl.hist.shape[1]
+    out[:] = 0.0
+    sig[:, :] = 0.0
+    ymid = box.lo[1] + 0.5 * box.L[1]
+    rate = box.geo[0]
+    for i in range(n):
+        if ps.group[i] >= 0:
+            continue
+        m = ps.mass[i]
+        e = 0.0
+        ef = 0.0
+        for d in range(dim):
+            e += ps.v[i, d] * ps.v[i, d]
+        out[M_KE] += 0.5 * m * e
+        for a in range(dim):
+            va = ps.v[i, a] - (rate * (ps.x[i, 1] - ymid) if a == 0 else 0.0)
+            ef += va * va
+            for b in range(dim):
+                vb = ps.v[i, b] - (rate * (ps.x[i, 1] - ymid) if b == 0 else 0.0)
+                sig[a, b] += m * va * vb
+        out[M_KEF] += 0.5 * m * ef
+        if dr > 0:
+            w = 0.0
+            for d in range(dr):
+                w += ps.om[i, d] * ps.om[i, d]
+            out[M_RKE] += 0.5 / ps.invI[i] * w if ps.invI[i] > 0 else 0.0
+    kn = par[P_KN]
+    kt = par[P_KT]
+    for i in range(n):
+        for p in range(nl.start[i], nl.start[i + 1]):
+            j = nl.j[p]
+            dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
+            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, box, off)
+            rs = ps.radius[i] + ps.radius[j]
+            r2 = dx * dx + dy * dy + dz * dz
+            if r2 >= rs * rs:
+                continue
+            delta = rs - np.sqrt(r2)
+            out[M_NC] += 1
+            out[M_OV] = max(out[M_OV], delta / rs)
+            h2 = 0.0
+            for d in range(hd):
+                h2 += nl.hist[p, d] * nl.hist[p, d]
+            out[M_EEL] += 0.5 * kn * delta * delta + 0.5 * kt * h2
+            for a in range(dim):
+                sig[a, 0] += nl.pf[p, a] * dx
+                sig[a, 1] += nl.pf[p, a] * dy
+                if dim == 3:
+                    sig[a, 2] += nl.pf[p, a] * dz
+    for k in range(fl.axis.shape[0]):
+        ax = fl.axis[k]
+        for i in range(n):
+            h = (ps.x[i, ax] - fl.pos[k]) * fl.side[k]
+            r = ps.radius[i]
+            if h >= r:
+                continue
+            delta = r - h
+            out[M_NFC] += 1
+            out[M_OV] = max(out[M_OV], delta / (2 * r))
+            h2 = 0.0
+            for d in range(hd):
+                h2 += fl.hist[k, i, d] * fl.hist[k, i, d]
+            out[M_EEL] += 0.5 * kn * delta * delta + 0.5 * kt * h2
+            for a in range(dim):
+                sig[a, ax] += fl.pf[k, i, a] * (-fl.side[k] * h)
+
+
+@jit()
+def count_contacts(ps, nl, box, off):
+    n, dim = ps.x.shape
+    c = 0
+    for i in range(n):
+        for p in range(nl.start[i], nl.start[i + 1]):
+            j = nl.j[p]
+            dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
+            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, box, off)
+            rs = ps.radius[i] + ps.radius[j]
+            if dx * dx + dy * dy + dz * dz < rs * rs:
+                c += 1
+    return c
+
+
+@jit()
+def collect_contacts(ps, nl, box, off, ci, cj, branch, force, overlap):
+    """Touching pairs (internal indices), branch ``x_j - x_i``, recorded force by i on j, overlap."""
+    n, dim = ps.x.shape
+    c = 0
+    for i in range(n):
+        for p in range(nl.start[i], nl.start[i + 1]):
+            j = nl.j[p]
+            dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
+            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, box, off)
+            rs = ps.radius[i] + ps.radius[j]
+            r2 = dx * dx + dy * dy + dz * dz
+            if r2 >= rs * rs:
+                continue
+            ci[c] = i
+            cj[c] = j
+            branch[c, 0] = dx
+            branch[c, 1] = dy
+            if dim == 3:
+                branch[c, 2] = dz
+            for d in range(dim):
+                force[c, d] = nl.pf[p, d]
+            overlap[c] = rs - np.sqrt(r2)
+            c += 1
+    return c

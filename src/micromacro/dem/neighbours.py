@@ -1,0 +1,329 @@
+"""Neighbour search: cell list, half Verlet list with a skin, cell sorting, history carry-over.
+
+This module owns which pairs the force loop visits. At each rebuild the grains are sorted by
+cell (counting sort, stable, so deterministic) for memory locality, the tangential history of
+the touching pairs is re-keyed to the new indices, and a half Verlet list (pairs ``i < j`` with
+``|x_j - x_i| < r_i + r_j + skin`` under the minimum image, grains of the same rigid wall
+excluded) is written in CSR form (``start`` [n+1], ``j`` [cap]). Capacity is allocated in Python;
+the compiled build reports the number of pairs it needed and the caller regrows and calls
+:func:`build_list` again (the history waits in the carry buffers meanwhile).
+
+Rebuild criterion (:func:`need_rebuild`): ``2 max_i |disp_i| + |Delta offset| > skin``, where
+``disp_i`` is the displacement since the last build and ``Delta offset`` the change of the
+Lees–Edwards shift since then (the images across the sheared boundary move by it; the same
+correction as LAMMPS's box-change check). Cells have size >= ``2 r_max + skin``; an axis with
+fewer than three cells is searched as one cell (so small test boxes work). In a Lees–Edwards box
+the rows across the y boundary are searched around the x position shifted by the offset.
+"""
+from collections import namedtuple
+
+import numpy as np
+
+from micromacro.dem.boundaries import image
+from micromacro.kernels import N_CHUNKS, jit
+
+#: Neighbour-list arrays. ``start`` int64[n+1], ``j`` int32[cap], ``hist`` [cap, hd] tangential
+#: springs, ``pf`` [cap, dim] pair forces recorded at the last step of a chunk, ``chunk``
+#: int64[N_CHUNKS+1] grain ranges of the force-loop chunks; grid ``nc`` int64[3], ``cs``
+#: float64[3] cell sizes; ``cell_start`` int64[ncell+1], ``cell_of`` int64[n]; ``perm``/``inv``
+#: int64[n] scratch; carry buffers ``c_start`` int64[n+1], ``c_partner`` int32[cap],
+#: ``c_hist`` [cap, hd]; ``info`` int64[4] = (pairs, builds, needed, -); ``finfo`` float64[2] =
+#: (unwrapped Lees–Edwards shift at the last build, -); scratch ``fs`` [n, 3], ``iscr`` int64[n].
+NList = namedtuple("NList", "start j hist pf chunk nc cs cell_start cell_of perm inv c_start c_partner c_hist info finfo fs iscr")
+
+
+def grid_for(box, r_max, skin):
+    """Cell counts int64[3] and sizes float64[3] for list cutoff ``2 r_max + skin``."""
+    rc = 2.0 * r_max + skin
+    nc = np.ones(3, np.int64)
+    cs = box.L.copy()
+    for d in range(3):
+        if box.L[d] > 0:
+            k = int(np.floor(box.L[d] / rc))
+            if box.periodic[d] and k < 3:
+                k = 1
+            nc[d] = max(k, 1)
+            cs[d] = box.L[d] / nc[d]
+    if box.geo[1] != 0.0 and nc[1] == 1:
+        nc[0] = 1
+        cs[0] = box.L[0]
+    for d in range(3):
+        if box.periodic[d] and box.L[d] < 2.0 * rc:
+            raise ValueError(f"periodic axis {d}: box length {box.L[d]:g} < 2 * list cutoff {2 * rc:g}")
+    return nc, cs
+
+
+def allocate(n, dim, hd, cap, nc, cs):
+    """Fresh :data:`NList` with capacity ``cap`` pairs."""
+    cap = int(max(cap, 16))
+    return NList(np.zeros(n + 1, np.int64), np.zeros(cap, np.int32), np.zeros((cap, hd)), np.zeros((cap, dim)),
+                 np.zeros(N_CHUNKS + 1, np.int64), nc, cs, np.zeros(int(np.prod(nc)) + 1, np.int64),
+                 np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n + 1, np.int64),
+                 np.zeros(cap, np.int32), np.zeros((cap, hd)), np.zeros(4, np.int64), np.zeros(2), np.zeros((n, 3)),
+                 np.zeros(n, np.int64))
+
+
+def regrow(nl, cap):
+    """Copy of ``nl`` with pair capacity ``cap`` (list arrays fresh; carry buffers kept)."""
+    cap = int(cap)
+    hd = nl.hist.shape[1]
+    c_partner = np.zeros(cap, np.int32)
+    c_hist = np.zeros((cap, hd))
+    m = nl.c_partner.shape[0]
+    c_partner[:m] = nl.c_partner
+    c_hist[:m] = nl.c_hist
+    return nl._replace(j=np.zeros(cap, np.int32), hist=np.zeros((cap, hd)), pf=np.zeros((cap, nl.pf.shape[1])),
+                       c_partner=c_partner, c_hist=c_hist)
+
+
+@jit(inline="always")
+def cell_index(x, i, lo, cs, nc, dim):
+    c = 0
+    for d in range(dim - 1, -1, -1):
+        k = int(np.floor((x[i, d] - lo[d]) / cs[d]))
+        if k < 0:
+            k = 0
+        elif k >= nc[d]:
+            k = nc[d] - 1
+        c = c * nc[d] + k
+    return c
+
+
+@jit()
+def need_rebuild(ps, nl, box, t):
+    """True when ``2 max|disp| + |Delta LE shift| > skin``."""
+    n, dim = ps.disp.shape
+    m = 0.0
+    for i in range(n):
+        s = 0.0
+        for d in range(dim):
+            s += ps.disp[i, d] * ps.disp[i, d]
+        if s > m:
+            m = s
+    return 2.0 * np.sqrt(m) + abs(box.geo[1] * t - nl.finfo[0]) > box.geo[2]
+
+
+@jit()
+def _permute_rows(a, perm, tmp):
+    n = a.shape[0]
+    w = a.shape[1]
+    for i in range(n):
+        for d in range(w):
+            tmp[i, d] = a[perm[i], d]
+    for i in range(n):
+        for d in range(w):
+            a[i, d] = tmp[i, d]
+
+
+@jit()
+def _permute_vec(a, perm, tmp):
+    n = a.shape[0]
+    for i in range(n):
+        tmp[i, 0] = a[perm[i]]
+    for i in range(n):
+        a[i] = tmp[i, 0]
+
+
+@jit()
+def _permute_ivec(a, perm, tmp):
+    n = a.shape[0]
+    for i in range(n):
+        tmp[i] = a[perm[i]]
+    for i in range(n):
+        a[i] = tmp[i]
+
+
+@jit()
+def sort_and_extract(ps, nl, fl, box, t):
+    """Sort grains by cell and move the touching pairs' history to the carry buffers.
+
+    After it, particle arrays are in the new order, ``nl.cell_of`` holds the (sorted) cell of
+    each grain, the carry buffers hold, per new owner ``i`` (the smaller index), the partner and the
+    history oriented from ``i`` to the partner, and ``disp`` is zero.
+    """
+    n, dim = ps.x.shape
+    ncell = nl.cell_start.shape[0] - 1
+    cnt = nl.cell_start
+    cnt[:] = 0
+    for i in range(n):
+        c = cell_index(ps.x, i, box.lo, nl.cs, nl.nc, dim)
+        nl.cell_of[i] = c
+        cnt[c + 1] += 1
+    for c in range(ncell):
+        cnt[c + 1] += cnt[c]
+    cur = nl.iscr
+    # stable counting sort: perm[new] = old
+    pos = np.empty(ncell, np.int64)
+    for c in range(ncell):
+        pos[c] = cnt[c]
+    for i in range(n):
+        c = nl.cell_of[i]
+        nl.perm[pos[c]] = i
+        pos[c] += 1
+    for k in range(n):
+        nl.inv[nl.perm[k]] = k
+    # history carry: count per new owner, then fill
+    hd = nl.hist.shape[1]
+    cs_ = nl.c_start
+    cs_[:] = 0
+    npairs = nl.info[0]
+    if hd > 0:
+        for i in range(n):
+            for p in range(nl.start[i], nl.start[i + 1]):
+                act = False
+                for d in range(hd):
+                    if nl.hist[p, d] != 0.0:
+                        act = True
+                if act:
+                    a = nl.inv[i]
+                    b = nl.inv[nl.j[p]]
+                    cs_[min(a, b) + 1] += 1
+        for k in range(n):
+            cs_[k + 1] += cs_[k]
+        for k in range(n):
+            cur[k] = cs_[k]
+        for i in range(n):
+            for p in range(nl.start[i], nl.start[i + 1]):
+                act = False
+                for d in range(hd):
+                    if nl.hist[p, d] != 0.0:
+                        act = True
+                if act:
+                    a = nl.inv[i]
+                    b = nl.inv[nl.j[p]]
+                    o = min(a, b)
+                    q = cur[o]
+                    cur[o] += 1
+                    nl.c_partner[q] = max(a, b)
+                    sgn = 1.0 if a < b else -1.0
+                    for d in range(hd):
+                        nl.c_hist[q, d] = sgn * nl.hist[p, d]
+    # permute particle data
+    _permute_rows(ps.x, nl.perm, nl.fs)
+    _permute_rows(ps.v, nl.perm, nl.fs)
+    _permute_rows(ps.f, nl.perm, nl.fs)
+    if ps.om.shape[1] > 0:
+        _permute_rows(ps.om, nl.perm, nl.fs)
+        _permute_rows(ps.tq, nl.perm, nl.fs)
+    _permute_vec(ps.radius, nl.perm, nl.fs)
+    _permute_vec(ps.mass, nl.perm, nl.fs)
+    _permute_vec(ps.invm, nl.perm, nl.fs)
+    _permute_vec(ps.invI, nl.perm, nl.fs)
+    _permute_vec(ps.cinvm, nl.perm, nl.fs)
+    _permute_ivec(ps.order, nl.perm, nl.iscr)
+    for i in range(n):
+        nl.iscr[i] = ps.group[nl.perm[i]]
+    for i in range(n):
+        ps.group[i] = nl.iscr[i]
+    for k in range(fl.hist.shape[0]):
+        if hd > 0:
+            _permute_rows(fl.hist[k], nl.perm, nl.fs)
+    for i in range(n):
+        nl.iscr[i] = nl.cell_of[nl.perm[i]]
+    for i in range(n):
+        nl.cell_of[i] = nl.iscr[i]
+    ps.disp[:, :] = 0.0
+    nl.finfo[0] = box.geo[1] * t
+    nl.info[1] += 1
+    return npairs
+
+
+@jit()
+def build_list(ps, nl, box, off):
+    """Write the half Verlet list and restore the carried history.
+
+    Returns the number of pairs; if it exceeds the capacity nothing but ``info[2]`` (needed) is
+    meaningful and the caller must regrow and call again.
+    """
+    n, dim = ps.x.shape
+    cap = nl.j.shape[0]
+    skin = box.geo[2]
+    nc0, nc1, nc2 = nl.nc[0], nl.nc[1], nl.nc[2]
+    le = box.geo[1] != 0.0
+    cnt = 0
+    for i in range(n):
+        nl.start[i] = cnt
+        ci = nl.cell_of[i]
+        cx = ci % nc0
+        cy = (ci // nc0) % nc1
+        cz = ci // (nc0 * nc1)
+        ri = ps.radius[i]
+        gi = ps.group[i]
+        zr = 1 if nc2 >= 3 else 0
+        yr = 1 if nc1 >= 3 else 0
+        for dz in range(-zr, zr + 1):
+            z = cz + dz
+            if z < 0 or z >= nc2:
+                if box.periodic[2] == 0:
+                    continue
+                z = z % nc2
+            for dy in range(-yr, yr + 1):
+                y = cy + dy
+                xc = cx
+                if y < 0 or y >= nc1:
+                    if box.periodic[1] == 0:
+                        continue
+                    if le:
+                        # row seen through the sheared image: centre on x -/+ offset
+                        sh = -off if y >= nc1 else off
+                        u = ps.x[i, 0] - box.lo[0] + sh
+                        u -= box.L[0] * np.floor(u / box.L[0])
+                        xc = int(np.floor(u / nl.cs[0]))
+                        if xc >= nc0:
+                            xc = nc0 - 1
+                    y = y % nc1
+                xr = 1 if nc0 >= 3 else 0
+                for dx in range(-xr, xr + 1):
+                    x = xc + dx
+                    if x < 0 or x >= nc0:
+                        if box.periodic[0] == 0:
+                            continue
+                        x = x % nc0
+                    c = (z * nc1 + y) * nc0 + x
+                    for j in range(nl.cell_start[c], nl.cell_start[c + 1]):
+                        if j <= i:
+                            continue
+                        if gi >= 0 and ps.group[j] == gi:
+                            continue
+                        ddx = ps.x[j, 0] - ps.x[i, 0]
+                        ddy = ps.x[j, 1] - ps.x[i, 1]
+                        ddz = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
+                        ddx, ddy, ddz, s = image(ddx, ddy, ddz, box, off)
+                        rc = ri + ps.radius[j] + skin
+                        if ddx * ddx + ddy * ddy + ddz * ddz < rc * rc:
+                            if cnt < cap:
+                                nl.j[cnt] = j
+                            cnt += 1
+    nl.start[n] = cnt
+    nl.info[2] = cnt
+    if cnt > cap:
+        return cnt
+    nl.info[0] = cnt
+    # restore history
+    hd = nl.hist.shape[1]
+    for i in range(n):
+        q0 = nl.c_start[i]
+        q1 = nl.c_start[i + 1]
+        for p in range(nl.start[i], nl.start[i + 1]):
+            jj = nl.j[p]
+            found = -1
+            for q in range(q0, q1):
+                if nl.c_partner[q] == jj:
+                    found = q
+                    break
+            if found >= 0:
+                for d in range(hd):
+                    nl.hist[p, d] = nl.c_hist[found, d]
+            else:
+                for d in range(hd):
+                    nl.hist[p, d] = 0.0
+    # chunks of equal pair counts
+    nl.chunk[0] = 0
+    i = 0
+    for c in range(1, N_CHUNKS):
+        target = (cnt * c) // N_CHUNKS
+        while i < n and nl.start[i] < target:
+            i += 1
+        nl.chunk[c] = i
+    nl.chunk[N_CHUNKS] = n
+    return cnt

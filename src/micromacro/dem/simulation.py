@@ -1,0 +1,382 @@
+"""The public driver: builds the kernel arrays from the scene's objects and runs chunks.
+
+This module owns the Python side of a run: validating the scene, deriving the time step from
+the collision time, allocating every array the compiled code writes (including the neighbour
+list's capacity and its regrowth), running compiled chunks of K steps with a callback between
+them, turning compiled status codes into :class:`~micromacro.dem.guard.StabilityError`, and
+converting the internal (cell-sorted) state to the external order of measurements,
+snapshots and checkpoints (:meth:`Simulation.get_state` / :meth:`Simulation.from_state`, which
+resume bitwise identically).
+"""
+import numpy as np
+
+from micromacro.dem.boundaries import FlatWall, RigidWall, flat_arrays, wall_arrays
+from micromacro.dem.contacts import ContactModel
+from micromacro.dem.engine import Model, allocate_bufs, forces_and_kick, offset_at, rebuild, run_chunk
+from micromacro.dem.guard import OK, OVERFLOW, REASONS, StabilityError
+from micromacro.dem.measure import (M_EEL, M_KE, M_KEF, M_NC, M_NFC, M_OV, M_RKE, N_MEAS, collect_contacts,
+                                    count_contacts, measure_kernel)
+from micromacro.dem.neighbours import allocate, build_list, grid_for, regrow
+from micromacro.dem.state import Box, Particles, PState
+from micromacro.io.snapshot import Contacts, Snapshot
+
+_PS_FIELDS = PState._fields
+_NL_SAVED = ("start", "chunk", "info", "finfo")
+
+
+def _lightest_pair(mass, group):
+    free = np.sort(mass[group < 0])
+    if free.size >= 2:
+        return free[0] * free[1] / (free[0] + free[1]), 0.5 * free.mean()
+    if free.size == 1:
+        return free[0], free[0]
+    raise ValueError("the scene has no free grain")
+
+
+class Simulation:
+    """A DEM run of disks (2D) or spheres (3D).
+
+    Parameters
+    ----------
+    particles : Particles
+    box : Box
+    model : ContactModel
+    walls : sequence of RigidWall
+        ``walls[k]`` moves the grains with ``group == k``.
+    flat_walls : sequence of FlatWall
+    gravity : array_like [dim], optional
+        Acceleration on free grains (length/time^2).
+    n_c : float
+        ``dt = t_c / n_c`` with t_c the collision time of the lightest pair of free grains
+        (:func:`~micromacro.dem.collision_time`); must exceed 2.
+    dt : float, optional
+        Explicit time step (must be < t_c / 2).
+    skin : float
+        Verlet skin (absolute length).
+    max_overlap : float
+        Stop when an overlap exceeds this fraction of the pair's mean diameter.
+    measure_kinetic : bool
+        Include the kinetic part in :meth:`measure`'s stress.
+
+    Attributes
+    ----------
+    t, step, dt, t_c : float, int, float, float
+    """
+
+    def __init__(self, particles, box, model, walls=(), flat_walls=(), gravity=None, n_c=50, dt=None, skin=0.2,
+                 max_overlap=0.1, measure_kinetic=True):
+        self._configure(particles, box, model, walls, flat_walls, gravity, n_c, dt, skin, max_overlap, measure_kinetic)
+        self._initial_build()
+
+    # ------------------------------------------------------------------ setup
+    def _configure(self, p, box, model, walls, flat_walls, gravity, n_c, dt, skin, max_overlap, measure_kinetic):
+        if not isinstance(p, Particles) or not isinstance(box, Box) or not isinstance(model, ContactModel):
+            raise TypeError("Simulation(particles: Particles, box: Box, model: ContactModel, ...)")
+        n, dim = p.x.shape
+        if box.dim != dim:
+            raise ValueError(f"box is {box.dim}D but particles are {dim}D")
+        self.box, self.model = box, model
+        self.walls = tuple(walls)
+        self.flat_walls = tuple(flat_walls)
+        self.skin, self.max_overlap, self.measure_kinetic, self.n_c = float(skin), float(max_overlap), bool(measure_kinetic), n_c
+        if not self.skin > 0:
+            raise ValueError("skin must be positive")
+        m_min, m_mean = _lightest_pair(p.mass, p.group)
+        self._m_ref = m_mean
+        self.t_c = model.collision_time(m_min, m_mean)
+        if dt is None:
+            if not n_c > 2:
+                raise StabilityError(f"n_c = {n_c} <= 2: dt = t_c/n_c >= t_c/2 is unstable, refused", dt_over_tc=1.0 / n_c)
+            dt = self.t_c / n_c
+        if not 0 < dt < 0.5 * self.t_c:
+            raise StabilityError(f"dt = {dt:g} >= t_c/2 = {0.5 * self.t_c:g}: refused", dt_over_tc=dt / self.t_c)
+        self.dt = float(dt)
+        self._boxp = box.kernel_form(self.skin, self.max_overlap)
+        dr = p.omega.shape[1]
+        hd = ((1 if dim == 2 else 3) if model.frictional else 0)
+        x = p.x.copy()
+        for d in range(dim):
+            if box.periodic[d]:
+                x[:, d] = box.lo[d] + np.mod(x[:, d] - box.lo[d], box.length[d])
+            elif np.any((x[:, d] < box.lo[d]) | (x[:, d] > box.hi[d])):
+                raise ValueError(f"grains outside the box on non-periodic axis {d}")
+        glued = p.group >= 0
+        invI = np.where(p.inertia > 0, 1.0 / np.where(p.inertia > 0, p.inertia, 1.0), 0.0)
+        self._ps = PState(x, p.v.copy(), p.omega.copy(), np.zeros((n, dim)), np.zeros((n, dr)), np.zeros((n, dim)),
+                          p.radius.copy(), p.mass.copy(), 1.0 / p.mass, invI, np.where(glued, 0.0, 1.0 / p.mass),
+                          p.group.astype(np.int32).copy(), np.arange(n, dtype=np.int64))
+        self._ws = wall_arrays(self.walls, dim, p.mass, p.group)
+        self._fl = flat_arrays(self.flat_walls, dim, n, hd)
+        g = np.zeros(dim) if gravity is None else np.asarray(gravity, dtype=np.float64).reshape(dim).copy()
+        self.gravity = g
+        self._mdl = Model(model.ids(), model.params(m_mean), g)
+        nc, cs = grid_for(self._boxp, p.radius.max(), self.skin)
+        rc = 2 * p.radius.mean() + self.skin
+        vol_rc = np.pi * rc**2 if dim == 2 else 4.0 / 3.0 * np.pi * rc**3
+        cap = int(1.3 * 0.5 * n * (n / box.volume) * vol_rc) + 64
+        self._nl = allocate(n, dim, hd, cap, nc, cs)
+        self._bufs = allocate_bufs(n, dim, dr)
+        self._clock = np.array([0.0, self.dt])
+        self._ctr = np.zeros(4, np.int64)
+        self.n, self.dim = n, dim
+
+    def _grow(self, needed):
+        self._nl = regrow(self._nl, int(needed * 1.25) + 64)
+
+    def _initial_build(self):
+        ps, ws = self._ps, self._ws
+        for k in range(ws.vel.shape[0]):
+            ps.v[ps.group == k] = ws.vel[k]
+        need = rebuild(ps, self._boxp, self._nl, self._fl, 0.0)
+        while need > self._nl.j.shape[0]:
+            self._grow(need)
+            need = build_list(ps, self._nl, self._boxp, offset_at(self._boxp, 0.0))
+        forces_and_kick(ps, self._boxp, self._nl, self._ws, self._fl, self._mdl, self._bufs, 0.0, self.dt, 0.0, True)
+
+    # ------------------------------------------------------------------ running
+    @property
+    def t(self):
+        return float(self._clock[0])
+
+    @property
+    def step(self):
+        return int(self._ctr[0])
+
+    @property
+    def le_offset(self):
+        return float(offset_at(self._boxp, self.t))
+
+    @property
+    def n_builds(self):
+        """Neighbour-list builds so far."""
+        return int(self._nl.info[1])
+
+    def run(self, nsteps, every=None, callback=None):
+        """Advance ``nsteps`` steps in compiled chunks of ``every`` steps, ``callback(self)`` after each.
+
+        Raises
+        ------
+        StabilityError
+            When the guard stops the run (the state is left at the failing step).
+        """
+        nsteps = int(nsteps)
+        every = nsteps if every is None else int(every)
+        if every <= 0:
+            raise ValueError("every must be positive")
+        left = nsteps
+        while left > 0:
+            k = min(every, left)
+            done, resume = 0, False
+            while True:
+                done += run_chunk(self._ps, self._boxp, self._nl, self._ws, self._fl, self._mdl, self._bufs,
+                                  self._clock, self._ctr, k - done, resume, True)
+                status = int(self._ctr[1])
+                if status == OVERFLOW:
+                    self._grow(self._nl.info[2])
+                    build_list(self._ps, self._nl, self._boxp, offset_at(self._boxp, self.t))
+                    resume = True
+                    continue
+                if status != OK:
+                    self._fail(status)
+                break
+            left -= k
+            if callback is not None:
+                callback(self)
+        return self
+
+    def _fail(self, status):
+        m = self._measure_raw()[0]
+        raise StabilityError(REASONS.get(status, f"status {status}"), max_overlap=m[M_OV], dt_over_tc=self.dt / self.t_c,
+                             step=self.step, time=self.t)
+
+    # ------------------------------------------------------------------ wall control between chunks
+    def set_wall_velocity(self, k, velocity):
+        """Impose rigid wall k's velocity [dim] (its servo axis keeps integrating from this value)."""
+        self._ws.vel[k] = np.asarray(velocity, dtype=np.float64)
+
+    def set_servo_force(self, k, force):
+        """Change rigid wall k's external load F_ext on its servo axis."""
+        self._ws.sp[k, 0] = float(force)
+
+    # ------------------------------------------------------------------ measurements
+    def _measure_raw(self):
+        out = np.zeros(N_MEAS)
+        sig = np.zeros((self.dim, self.dim))
+        measure_kernel(self._ps, self._nl, self._boxp, self._fl, self._mdl.par, self.le_offset, out, sig)
+        return out, sig
+
+    def measure(self):
+        """Observables of the current state (end of the last chunk).
+
+        Returns
+        -------
+        dict
+            ``t``, ``step``; ``kinetic_energy`` (free grains, lab frame), ``kinetic_energy_fluct``
+            (about the Lees–Edwards profile), ``rotational_energy``, ``elastic_energy`` (normal and
+            tangential springs); ``n_contacts`` (touching grain pairs, wall grains included),
+            ``n_flat_contacts``; ``max_overlap`` (fraction of the pair's mean diameter);
+            ``stress`` [dim, dim] (contact + kinetic, compressive positive, over the box volume;
+            see :mod:`micromacro.dem.measure`), ``stress_contact``, ``stress_kinetic``;
+            ``wall_position`` [nwalls, dim] (displacement of each rigid wall since the start),
+            ``wall_velocity``, ``wall_force`` [nwalls, dim] (contact force on each wall);
+            ``flat_wall_force`` [nflat, dim] (force of the grains on each flat wall); ``le_offset``.
+        """
+        out, sig = self._measure_raw()
+        # split kinetic and contact parts: recompute kinetic separately
+        kin = np.zeros((self.dim, self.dim))
+        ps = self._ps
+        free = ps.group < 0
+        v = ps.v[free].copy()
+        if self.box.le_rate != 0.0:
+            ymid = self.box.lo[1] + 0.5 * self.box.length[1]
+            v[:, 0] -= self.box.le_rate * (ps.x[free, 1] - ymid)
+        kin = (ps.mass[free, None] * v).T @ v
+        con = sig - kin
+        vol = self.box.volume
+        stress = (con + (kin if self.measure_kinetic else 0.0)) / vol
+        return {
+            "t": self.t, "step": self.step,
+            "kinetic_energy": float(out[M_KE]), "kinetic_energy_fluct": float(out[M_KEF]),
+            "rotational_energy": float(out[M_RKE]), "elastic_energy": float(out[M_EEL]),
+            "n_contacts": int(out[M_NC]), "n_flat_contacts": int(out[M_NFC]), "max_overlap": float(out[M_OV]),
+            "stress": stress, "stress_contact": con / vol, "stress_kinetic": kin / vol,
+            "wall_position": self._ws.disp.copy(), "wall_velocity": self._ws.vel.copy(),
+            "wall_force": self._ws.force.copy(), "flat_wall_force": self._fl.force.copy(),
+            "le_offset": self.le_offset,
+        }
+
+    # ------------------------------------------------------------------ external views
+    def _external(self, a):
+        out = np.empty_like(a)
+        out[self._ps.order] = a
+        return out
+
+    def _wrap_points(self, pts):
+        box = self.box
+        if box.le_rate != 0.0:
+            ly = box.length[1]
+            up = pts[:, 1] >= box.hi[1]
+            dn = pts[:, 1] < box.lo[1]
+            pts[up, 1] -= ly
+            pts[up, 0] -= self.le_offset
+            pts[dn, 1] += ly
+            pts[dn, 0] += self.le_offset
+        for d in range(self.dim):
+            if box.periodic[d]:
+                pts[:, d] = box.lo[d] + np.mod(pts[:, d] - box.lo[d], box.length[d])
+        return pts
+
+    def snapshot(self):
+        """The current state as a :class:`micromacro.io.snapshot.Snapshot` (external order, all contacts)."""
+        ps, dim = self._ps, self.dim
+        x, v = self._external(ps.x), self._external(ps.v)
+        group = self._external(ps.group)
+        for k in range(self._ws.vel.shape[0]):
+            v[group == k] = self._ws.vel[k]
+        nc = count_contacts(ps, self._nl, self._boxp, self.le_offset)
+        ci, cj = np.zeros(nc, np.int64), np.zeros(nc, np.int64)
+        br, fo, ov = np.zeros((nc, dim)), np.zeros((nc, dim)), np.zeros(nc)
+        collect_contacts(ps, self._nl, self._boxp, self.le_offset, ci, cj, br, fo, ov)
+        ei, ej = ps.order[ci], ps.order[cj]
+        flip = ei > ej
+        ei, ej = np.where(flip, ej, ei), np.where(flip, ei, ej)
+        br[flip] *= -1.0
+        fo[flip] *= -1.0
+        xi = x[ei]
+        rad = self._external(ps.radius)
+        normal = br / np.linalg.norm(br, axis=1)[:, None]
+        point = xi + (rad[ei] - 0.5 * ov)[:, None] * normal
+        parts = [(ei, ej, br, normal, fo, ov, point)]
+        fl = self._fl
+        for k in range(fl.axis.shape[0]):
+            a, side = fl.axis[k], fl.side[k]
+            h = (ps.x[:, a] - fl.pos[k]) * side
+            touch = np.nonzero(h < ps.radius)[0]
+            m = touch.size
+            nrm = np.zeros((m, dim))
+            nrm[:, a] = -side
+            b = nrm * h[touch, None]
+            parts.append((ps.order[touch], np.full(m, -1 - k, np.int64), b, nrm, fl.pf[k, touch].copy(),
+                          ps.radius[touch] - h[touch], ps.x[touch] + b))
+        cat = [np.concatenate([q[f] for q in parts]) for f in range(7)]
+        ci_, cj_, br_, nr_, fo_, ov_, pt_ = cat
+        order = np.lexsort((cj_, ci_))
+        ci_, cj_, br_, nr_, fo_, ov_, pt_ = (c[order] for c in cat)
+        fn = np.einsum("cd,cd->c", fo_, nr_)
+        contacts = Contacts(ci_.astype(np.int32), cj_.astype(np.int32), br_, nr_, fo_, fn, fo_ - fn[:, None] * nr_,
+                            self._wrap_points(pt_), ov_)
+        return Snapshot(t=self.t, x=x, v=v, omega=self._external(ps.om), radius=rad, mass=self._external(ps.mass),
+                        group=group, contacts=contacts, box_lo=self.box.lo.copy(), box_hi=self.box.hi.copy(),
+                        periodic=self.box.periodic.copy(), le_offset=self.le_offset, le_rate=self.box.le_rate,
+                        extra={"step": self.step, "dt": self.dt, "t_c": self.t_c})
+
+    # ------------------------------------------------------------------ checkpoints
+    def get_state(self):
+        """Everything needed to resume bitwise identically: dict of numpy arrays and scalars.
+
+        Arrays are in the engine's internal order (``order`` maps them to external indices).
+        """
+        s = {f"ps_{f}": getattr(self._ps, f).copy() for f in _PS_FIELDS}
+        nl = self._nl
+        npair = int(nl.info[0])
+        s.update({f"nl_{f}": getattr(nl, f).copy() for f in _NL_SAVED})
+        s["nl_j"], s["nl_hist"], s["nl_pf"] = nl.j[:npair].copy(), nl.hist[:npair].copy(), nl.pf[:npair].copy()
+        for f in ("vel", "disp", "force", "sp"):
+            s[f"ws_{f}"] = getattr(self._ws, f).copy()
+        for f in ("hist", "force", "pf"):
+            s[f"fl_{f}"] = getattr(self._fl, f).copy()
+        s["clock"], s["ctr"] = self._clock.copy(), self._ctr.copy()
+        s["box_lo"], s["box_hi"], s["box_periodic"] = self.box.lo.copy(), self.box.hi.copy(), self.box.periodic.copy()
+        s["box_le_rate"] = self.box.le_rate
+        for k, val in self.model.to_dict().items():
+            s[f"model_{k}"] = np.nan if val is None else val
+        s["walls"] = np.array([[w.group, w.servo_axis if w.servo_axis is not None else -1, w.servo_force,
+                                np.nan if w.servo_mass is None else w.servo_mass, w.servo_damping] for w in self.walls]).reshape(-1, 5)
+        s["flat_walls"] = np.array([[w.axis, w.position, w.side] for w in self.flat_walls]).reshape(-1, 3)
+        s["gravity"] = self.gravity.copy()
+        s.update(dt=self.dt, t_c=self.t_c, n_c=float(self.n_c) if self.n_c is not None else np.nan, skin=self.skin,
+                 max_overlap=self.max_overlap, measure_kinetic=self.measure_kinetic, rotation=self._ps.om.shape[1] > 0)
+        return s
+
+    @classmethod
+    def from_state(cls, state):
+        """Rebuild a :class:`Simulation` from :meth:`get_state`'s dict; it continues bitwise identically."""
+        s = state
+        order = np.asarray(s["ps_order"])
+        def ext(a):
+            out = np.empty_like(a)
+            out[order] = a
+            return out
+        rot = bool(s["rotation"])
+        inertia = np.where(s["ps_invI"] > 0, 1.0 / np.where(s["ps_invI"] > 0, s["ps_invI"], 1.0), 0.0)
+        p = Particles(ext(s["ps_x"]), ext(s["ps_v"]), ext(s["ps_om"]), ext(s["ps_radius"]), ext(s["ps_mass"]),
+                      ext(inertia), ext(s["ps_group"]).astype(np.int32))
+        box = Box(s["box_lo"], s["box_hi"], tuple(bool(b) for b in s["box_periodic"]), float(s["box_le_rate"]))
+        mk = {k[6:]: s[k] for k in s if k.startswith("model_")}
+        mk = {k: (None if isinstance(v, float) and np.isnan(v) else (v.item() if isinstance(v, np.generic) else v))
+              for k, v in mk.items()}
+        mk = {k: (str(v) if k in ("normal", "damping", "tangential", "rolling", "cohesion") else v) for k, v in mk.items()}
+        model = ContactModel(**mk)
+        walls = [RigidWall(int(w[0]), tuple(s["ws_vel"][k]), None if w[1] < 0 else int(w[1]), float(w[2]),
+                           None if np.isnan(w[3]) else float(w[3]), float(w[4])) for k, w in enumerate(s["walls"])]
+        flats = [FlatWall(int(w[0]), float(w[1]), int(w[2])) for w in s["flat_walls"]]
+        self = cls.__new__(cls)
+        grav = np.asarray(s["gravity"])
+        self._configure(p, box, model, walls, flats, grav, float(s["n_c"]), float(s["dt"]), float(s["skin"]),
+                        float(s["max_overlap"]), bool(s["measure_kinetic"]))
+        for f in _PS_FIELDS:
+            getattr(self._ps, f)[...] = s[f"ps_{f}"]
+        npair = len(s["nl_j"])
+        if npair > self._nl.j.shape[0]:
+            self._grow(npair)
+        nl = self._nl
+        for f in _NL_SAVED:
+            getattr(nl, f)[...] = s[f"nl_{f}"]
+        nl.j[:npair], nl.hist[:npair], nl.pf[:npair] = s["nl_j"], s["nl_hist"], s["nl_pf"]
+        for f in ("vel", "disp", "force", "sp"):
+            getattr(self._ws, f)[...] = s[f"ws_{f}"]
+        for f in ("hist", "force", "pf"):
+            getattr(self._fl, f)[...] = s[f"fl_{f}"]
+        self._clock[...] = s["clock"]
+        self._ctr[...] = s["ctr"]
+        return self
