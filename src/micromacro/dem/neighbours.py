@@ -139,7 +139,8 @@ def sort_and_extract(ps, nl, fl, box, t):
 
     After it, particle arrays are in the new order, ``nl.cell_of`` holds the (sorted) cell of
     each grain, the carry buffers hold, per new owner ``i`` (the smaller index), the partner and the
-    history oriented from ``i`` to the partner, and ``disp`` is zero.
+    history oriented from ``i`` to the partner (3D vectors change sign when the orientation
+    flips; the 2D scalar spring along ``t`` does not), and ``disp`` is zero.
     """
     n, dim = ps.x.shape
     ncell = nl.cell_start.shape[0] - 1
@@ -195,7 +196,9 @@ def sort_and_extract(ps, nl, fl, box, t):
                     q = cur[o]
                     cur[o] += 1
                     nl.c_partner[q] = max(a, b)
-                    sgn = 1.0 if a < b else -1.0
+                    # a 3D spring vector flips with the pair's orientation; the 2D scalar along
+                    # t = (-n_y, n_x) does not (n and t both flip)
+                    sgn = 1.0 if (a < b or hd == 1) else -1.0
                     for d in range(hd):
                         nl.c_hist[q, d] = sgn * nl.hist[p, d]
     # permute particle data
