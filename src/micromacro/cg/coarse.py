@@ -13,8 +13,9 @@ and contact segments c):
   velocity ``V = j / rho``; volume fraction ``sum V_i phi`` (``V_i`` the grain's
   area in 2D, volume in 3D; point-mass form);
 - kinetic stress ``sigma^k = sum m_i v'_i (x) v'_i phi`` with ``v'_i = v_i - V(r_i)``,
-  ``V(r_i)`` the coarse-grained velocity interpolated at the particle
-  (:func:`~micromacro.cg.fields.sample`: linear, or its own bin for Heaviside);
+  ``V(r_i)`` the coarse-grained velocity linearly interpolated from the grid at
+  the particle (:func:`~micromacro.cg.fields.sample`; for Heaviside bins too, so
+  that the mean shear across a bin does not count as fluctuation);
 - contact stress ``sigma^c = sum_c f_c (x) s_c int_0^1 phi(r - a_c - t s_c) dt``,
   compressive positive, where the segment starts at ``a_c`` with vector ``s_c`` and
   ``f_c`` is the force exerted by the grain at ``a_c`` on the other side:

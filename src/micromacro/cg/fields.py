@@ -209,7 +209,7 @@ def _combine(idx_weights):
         return np.where(total > 0.0, out / np.where(total > 0.0, total, 1.0), np.nan)
 
 
-def sample(fields, name, x, nearest=None):
+def sample(fields, name, x, nearest=False):
     """Interpolate field ``name`` at Cartesian positions ``x`` [n, dim] (m).
 
     Profile: linear in the profile coordinate (periodic wrap, with the image's
@@ -226,10 +226,8 @@ def sample(fields, name, x, nearest=None):
         Field name in ``fields.data``.
     x : float64[n, dim]
         Positions (m).
-    nearest : bool, optional
-        Take the nearest grid node instead of interpolating; default: only for the
-        Heaviside kernel, so that fluctuations are taken relative to the particle's
-        own bin, as in binned averages.
+    nearest : bool
+        Take the nearest grid node instead of interpolating.
 
     Returns
     -------
@@ -242,8 +240,6 @@ def sample(fields, name, x, nearest=None):
     if x.ndim != 2:
         raise ValueError(f"sample: positions must have shape [n, dim], got {x.shape}")
     values = np.asarray(fields.data[name])
-    if nearest is None:
-        nearest = fields.kernel == "heaviside"
     if fields.geometry == "cell":
         return np.broadcast_to(values, (x.shape[0],) + values.shape).copy()
     if fields.geometry == "profile":

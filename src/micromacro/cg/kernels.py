@@ -83,15 +83,19 @@ def value(kind, u, w):
 @jit(fastmath=FASTMATH)
 def cumulative(kind, u, w):
     """Cumulative kernel ``Psi(u) = int_{-inf}^u psi`` (dimensionless), exact for each kernel."""
+    reach = support(kind, w)
+    if u <= -reach:
+        return 0.0
+    if u >= reach:
+        return 1.0
     if kind == GAUSSIAN:
-        uc = min(max(u, -CUT * w), CUT * w)
-        return 0.5 + 0.5 * math.erf(uc / (math.sqrt(2.0) * w)) / _ERF_CUT
+        return 0.5 + 0.5 * math.erf(u / (math.sqrt(2.0) * w)) / _ERF_CUT
     if kind == LUCY:
-        q = min(abs(u) / (CUT * w), 1.0)
+        q = abs(u) / reach
         q2 = q * q
         g = 1.25 * q * (1.0 - 2.0 * q2 + 2.0 * q2 * q - 0.6 * q2 * q2)
         return 0.5 + g if u >= 0.0 else 0.5 - g
-    return min(max((u + 0.5 * w) / w, 0.0), 1.0)
+    return (u + 0.5 * w) / w
 
 
 @jit(fastmath=FASTMATH)
