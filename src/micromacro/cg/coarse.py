@@ -60,9 +60,8 @@ def _check_snapshot(snap):
     n, dim = snap.x.shape
     if dim not in (2, 3):
         raise ValueError(f"snapshot positions must be [n, 2] or [n, 3], got {snap.x.shape}")
-    for name in ("v",):
-        if getattr(snap, name).shape != (n, dim):
-            raise ValueError(f"snapshot.{name} has shape {getattr(snap, name).shape}, expected {(n, dim)}")
+    if snap.v.shape != (n, dim):
+        raise ValueError(f"snapshot.v has shape {snap.v.shape}, expected {(n, dim)}")
     for name in ("radius", "mass", "group"):
         if getattr(snap, name).shape != (n,):
             raise ValueError(f"snapshot.{name} has shape {getattr(snap, name).shape}, expected {(n,)}")
@@ -162,7 +161,7 @@ def _shape_fields(raw, cols, grid_shape, dim):
     return out
 
 
-def _minimum_image_axis(snap, axis):
+def _period(snap, axis):
     """Box length along ``axis`` if periodic there, else 0."""
     return float(snap.box_hi[axis] - snap.box_lo[axis]) if snap.periodic[axis] else 0.0
 
@@ -211,7 +210,7 @@ def profile(snapshot, points, *, axis=1, kernel="gaussian", width, include_walls
     dim = snapshot.dim
     if axis not in range(dim):
         raise ValueError(f"axis must be in [0, {dim}), got {axis!r}")
-    period = _minimum_image_axis(snapshot, axis)
+    period = _period(snapshot, axis)
     if period > 0.0 and K.support(kind, w) >= period:
         raise ValueError(f"kernel support {K.support(kind, w):.4g} m is not smaller than the periodic length {period:.4g} m")
     extent = snapshot.box_hi - snapshot.box_lo

@@ -22,8 +22,8 @@ square support, exact separability (which makes mass integrals exact under
 tensor-product quadrature and the loops cheap); for the Gaussian this differs
 from the radial kernel only by the shape of the truncation.
 
-The line integral of the contact stress along a branch (Weinhart et al. 2012,
-eq. 21), ``int_0^1 psi(y - y_a - s dy) ds``, is exact in 1D: it is
+The line integral of the contact stress along a branch (Goldhirsch 2010;
+Weinhart et al. 2012), ``int_0^1 psi(y - y_a - s dy) ds``, is exact in 1D: it is
 ``(Psi(y - y_a) - Psi(y - y_a - dy)) / dy`` with ``Psi`` the kernel's cumulative
 function (midpoint value when ``|dy| < 1e-5 w``, where the difference would lose
 digits). In (r, z) it is a Gauss-Legendre quadrature along the straight branch in
