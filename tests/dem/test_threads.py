@@ -1,0 +1,72 @@
+"""Determinism: bitwise identical trajectories for 1 and 2 threads; checkpoint/resume is exact."""
+import hashlib
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from micromacro.dem import Box, ContactModel, Particles, Simulation
+
+SCRIPT = r'''
+import hashlib, sys
+import numpy as np
+from micromacro.dem import Box, ContactModel, Particles, Simulation
+d = np.load(sys.argv[1])
+out = []
+for dim in (2, 3):
+    x, r, L = d[f"x{dim}"], d[f"r{dim}"], d[f"L{dim}"]
+    v = np.random.default_rng(0).normal(0, 1, x.shape)
+    sim = Simulation(Particles.create(x, r, 1.0, v=v), Box(np.zeros(dim), L, (True,) * dim, le_rate=1.0),
+                     ContactModel(1e4), max_overlap=0.5)
+    sim.run(400, every=200)
+    st = sim.get_state()
+    h = hashlib.sha256()
+    for k in sorted(st):
+        h.update(np.ascontiguousarray(st[k]).tobytes() if isinstance(st[k], np.ndarray) else repr(st[k]).encode())
+    out.append(h.hexdigest())
+import numba
+print(numba.get_num_threads(), " ".join(out))
+'''
+
+
+def test_one_and_two_threads_bitwise(tmp_path, packing2d, packing3d):
+    f = tmp_path / "pk.npz"
+    np.savez(f, x2=packing2d[0], r2=packing2d[1], L2=packing2d[2], x3=packing3d[0], r3=packing3d[1], L3=packing3d[2])
+    script = tmp_path / "run.py"
+    script.write_text(SCRIPT)
+    res = []
+    for nt in ("1", "2"):
+        env = dict(os.environ, NUMBA_NUM_THREADS=nt)
+        out = subprocess.run([sys.executable, str(script), str(f)], env=env, capture_output=True, text=True, timeout=300)
+        assert out.returncode == 0, out.stderr
+        res.append(out.stdout.split())
+    assert res[0][0] == "1" and res[1][0] == "2"
+    assert res[0][1:] == res[1][1:]
+
+
+def _state_equal(a, b):
+    assert a.keys() == b.keys()
+    for k in a:
+        if isinstance(a[k], np.ndarray):
+            assert a[k].dtype == b[k].dtype and np.array_equal(a[k], b[k], equal_nan=True), k
+        else:
+            assert a[k] == b[k] or (a[k] != a[k] and b[k] != b[k]), k
+
+
+def test_checkpoint_resume_bitwise(packing2d):
+    x, r, L = packing2d
+    v = np.random.default_rng(1).normal(0, 1, x.shape)
+
+    def make():
+        return Simulation(Particles.create(x, r, 1.0, v=v), Box((0, 0), L, (True, True), le_rate=0.5),
+                          ContactModel(1e4), max_overlap=0.5)
+
+    ref = make().run(600, every=600)
+    sim = make().run(250, every=100)
+    state = sim.get_state()
+    resumed = Simulation.from_state({k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in state.items()})
+    resumed.run(350, every=70)
+    _state_equal(ref.get_state(), resumed.get_state())
+    assert ref.step == resumed.step == 600
