@@ -28,7 +28,7 @@ plane_shear:              # scene S1: 2D plane shear of frictional disks (seed 0
   height: 24              # H/d (paper: 96); V_s scaled by H/96 keeps I
   solid_fraction: 0.84    # sets N = phi L H / <pi r^2>
   pressure: 50.0          # P (Pa)
-  packing_time: 0.5       # longest packing compression + relaxation (s)
+  packing_time: 0.5       # longest time of each packing phase (s)
   velocities: [0.5, 1.0, 1.5, 2.0, 2.5]   # paper's V_s (m/s) -> I = 0.033 ... 0.17
   duration: 2.0           # simulated shear time per run (s)
   series_every: 200       # steps between series samples

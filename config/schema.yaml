@@ -70,9 +70,9 @@ properties:
       coarse_grain: {$ref: "#/$defs/coarse_grain"}
       width: {type: number, minimum: 4, default: 40, description: "cell width L/d (periodic in x)"}
       height: {type: number, minimum: 4, default: 24, description: "target height H/d of the packing between the plates"}
-      solid_fraction: {type: number, minimum: 0.3, maximum: 0.9, default: 0.84, description: "expected solid fraction, sets the number of grains N = phi L H / <pi r^2>"}
+      solid_fraction: {type: number, minimum: 0.3, maximum: 0.9, default: 0.84, description: "expected solid fraction, sets the number of grains N = phi L (H - pi d/4) / <pi r^2> (free area between the plate centre lines)"}
       pressure: {type: number, exclusiveMinimum: 0, default: 50.0, description: "normal stress P held by the top plate's servo (Pa, per unit thickness)"}
-      packing_time: {type: number, exclusiveMinimum: 0, default: 0.5, description: "longest compression + relaxation time of the packing (s); stops earlier once relaxed"}
+      packing_time: {type: number, exclusiveMinimum: 0, default: 0.5, description: "longest time of each packing phase (compression, frictionless settling, frictional relaxation) (s); each stops earlier once done"}
       velocities:
         type: array
         minItems: 1

@@ -28,7 +28,7 @@ plane_shear:              # scene S1 at a toy size
   height: 8               # H/d
   solid_fraction: 0.84    # N = phi L H / <pi r^2>
   pressure: 50.0          # P (Pa)
-  packing_time: 0.1       # longest packing time (s)
+  packing_time: 0.3       # longest time of each packing phase (s)
   velocities: [1.0, 2.5]  # paper's V_s (m/s)
   duration: 0.1           # shear time per run (s)
   series_every: 100       # steps between series samples
