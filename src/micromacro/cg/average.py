@@ -20,24 +20,21 @@ from micromacro.cg.fields import Fields, complete
 DENSITIES = ("density", "momentum", "volume_fraction", "contact_stress", "fabric")
 
 
-def _kinetic_total(f):
-    """``sigma^k + j (x) j / rho`` of one snapshot (the kinetic stress about zero velocity)."""
-    rho = f.data["density"][..., None, None]
-    j = f.data["momentum"]
-    jj = j[..., :, None] * j[..., None, :]
+def _mean_flow_stress(density, momentum):
+    """``rho V (x) V = j (x) j / rho`` (0 where the density vanishes)."""
+    rho = density[..., None, None]
+    jj = momentum[..., :, None] * momentum[..., None, :]
     with np.errstate(invalid="ignore", divide="ignore"):
-        return f.data["kinetic_stress"] + np.where(rho > 0.0, jj / np.where(rho > 0.0, rho, 1.0), 0.0)
+        return np.where(rho > 0.0, jj / np.where(rho > 0.0, rho, 1.0), 0.0)
 
 
 def _mean(template, members):
     """Average of the Fields in ``members`` (same layout as ``template``), derived fields recomputed."""
     names = DENSITIES + (("velocity_gradient",) if template.geometry == "cell" else ())
     data = {name: np.mean([f.data[name] for f in members], axis=0) for name in names}
-    total = np.mean([_kinetic_total(f) for f in members], axis=0)
-    rho = data["density"][..., None, None]
-    j = data["momentum"]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        data["kinetic_stress"] = total - np.where(rho > 0.0, j[..., :, None] * j[..., None, :] / np.where(rho > 0.0, rho, 1.0), 0.0)
+    total = np.mean([f.data["kinetic_stress"] + _mean_flow_stress(f.data["density"], f.data["momentum"])
+                     for f in members], axis=0)
+    data["kinetic_stress"] = total - _mean_flow_stress(data["density"], data["momentum"])
     attrs = dict(template.attrs)
     attrs.update(n_snapshots=len(members), t_first=min(f.attrs["t_first"] for f in members),
                  t_last=max(f.attrs["t_last"] for f in members))

@@ -24,16 +24,17 @@ too, shows the contention of a shared machine).
 import argparse
 import time
 
+import numba
 import numpy as np
+from scipy.spatial import cKDTree
 
+from micromacro.cg.coarse import profile
 from micromacro.io.snapshot import Contacts, Snapshot
 
 D = 1e-3  # mean diameter (m)
 
 
 def _pairs(x, radius, box, cutoff):
-    from scipy.spatial import cKDTree
-
     tree = cKDTree(x, boxsize=box)
     pairs = tree.query_pairs(cutoff, output_type="ndarray")
     pairs = pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
@@ -115,8 +116,7 @@ def evaluations(snap, points, reach):
 
 
 def main(argv=None):
-    from micromacro.cg import profile
-
+    """``micromacro bench cg [--particles N] [--points G] [--repeats R] [--relax S] [--threads T] [--seed K]``."""
     parser = argparse.ArgumentParser(prog="micromacro bench cg", description=__doc__.split("\n\n")[0])
     parser.add_argument("--particles", type=int, default=20000)
     parser.add_argument("--points", type=int, default=200)
@@ -125,10 +125,15 @@ def main(argv=None):
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
-
-    import numba
-
+    previous = numba.get_num_threads()
     numba.set_num_threads(min(args.threads, numba.config.NUMBA_NUM_THREADS))
+    try:
+        return _run(args)
+    finally:
+        numba.set_num_threads(previous)
+
+
+def _run(args):
     snap = sheared_packing(n=args.particles, relax=args.relax, seed=args.seed)
     free = snap.group < 0
     height = snap.box_hi[1] - D

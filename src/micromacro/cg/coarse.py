@@ -47,7 +47,7 @@ particles (full branches for their contacts).
 import numpy as np
 
 from micromacro.cg import kernels as K
-from micromacro.cg.fields import Fields, complete, sample
+from micromacro.cg.fields import Fields, complete, sample, velocity
 from micromacro.io.snapshot import Snapshot
 
 AXES = "xyz"
@@ -79,9 +79,13 @@ def _check_snapshot(snap):
 def _check_kernel(kernel, width):
     if kernel not in K.KERNELS:
         raise ValueError(f"unknown kernel {kernel!r}; choose from {sorted(K.KERNELS)}")
-    if not (np.isfinite(width) and width > 0.0):
+    try:
+        w = float(width)
+    except (TypeError, ValueError):
+        w = np.nan
+    if not (np.isfinite(w) and w > 0.0):
         raise ValueError(f"kernel width must be a positive length, got {width!r}")
-    return K.KERNELS[kernel], float(width)
+    return K.KERNELS[kernel], w
 
 
 def _check_points(points, name):
@@ -147,6 +151,17 @@ def _particle_values(snap, dep):
     cols = {"density": slice(0, 1), "momentum": slice(1, 1 + dim), "volume_fraction": slice(1 + dim, 2 + dim),
             "fabric": slice(2 + dim, 2 + dim + dim * dim)}
     return np.ascontiguousarray(vals), cols
+
+
+def _kinetic_values(fields, snap, dep, v):
+    """``m_i v'_i (x) v'_i`` [n, D*D] with ``v' = v - V(r_i)``, ``v`` in the fields' component basis.
+
+    Sets ``fields.data["velocity"]`` from the deposited density and momentum first.
+    """
+    fields.data["velocity"] = velocity(fields.data)
+    dv = v - sample(fields, "velocity", snap.x[dep])
+    dv = np.where(np.isfinite(dv), dv, 0.0)
+    return _outer(snap.mass[dep, None] * dv, dv)
 
 
 def _shape_fields(raw, cols, grid_shape, dim):
@@ -234,10 +249,7 @@ def profile(snapshot, points, *, axis=1, kernel="gaussian", width, include_walls
                     attrs={"axis": int(axis), "period": period, "image_velocity": image_velocity,
                            "cross_section": area, "t_first": float(snapshot.t), "t_last": float(snapshot.t),
                            "n_snapshots": 1})
-    fields.data["velocity"] = _velocity(data)
-    v_fluct = snapshot.v[dep] - sample(fields, "velocity", snapshot.x[dep])
-    v_fluct = np.where(np.isfinite(v_fluct), v_fluct, 0.0)
-    kin = _outer(snapshot.mass[dep, None] * v_fluct, v_fluct)
+    kin = _kinetic_values(fields, snapshot, dep, snapshot.v[dep])
     data["kinetic_stress"] = (K.deposit_points_1d(pos, kin, np.zeros_like(kin), grid, kind, w, period)
                               / area).reshape(grid.size, dim, dim)
 
@@ -246,12 +258,6 @@ def profile(snapshot, points, *, axis=1, kernel="gaussian", width, include_walls
     data["contact_stress"] = (K.deposit_segments_1d(np.ascontiguousarray(start[:, axis]), np.ascontiguousarray(vec[:, axis]),
                                                     tens, grid, kind, w, period) / area).reshape(grid.size, dim, dim)
     return complete(fields)
-
-
-def _velocity(data):
-    rho = data["density"][..., None]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return np.where(rho > 0.0, data["momentum"] / np.where(rho > 0.0, rho, 1.0), np.nan)
 
 
 # ------------------------------------------------------------------ axisymmetric
@@ -328,11 +334,7 @@ def axisymmetric(snapshot, r_points, z_points, *, kernel="gaussian", width, wedg
                     components=("r", "phi", "z"), data=data, units={},
                     attrs={"wedge": float(wedge), "n_quad": int(n_quad), "t_first": float(snapshot.t),
                            "t_last": float(snapshot.t), "n_snapshots": 1})
-    fields.data["velocity"] = _velocity(data)
-    v_cyl = np.einsum("nab,nb->na", rot, snapshot.v[dep])
-    v_fluct = v_cyl - sample(fields, "velocity", x)
-    v_fluct = np.where(np.isfinite(v_fluct), v_fluct, 0.0)
-    kin = _outer(snapshot.mass[dep, None] * v_fluct, v_fluct)
+    kin = _kinetic_values(fields, snapshot, dep, np.einsum("nab,nb->na", rot, snapshot.v[dep]))
     data["kinetic_stress"] = (K.deposit_points_2d(r, z, kin, rg, zg, kind, w) / arc[..., None]).reshape(shape + (3, 3))
 
     start, vec, force = _segments(snapshot, dep)

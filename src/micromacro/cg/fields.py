@@ -100,11 +100,9 @@ class Fields:
 
 
 # ------------------------------------------------------------------ derived fields
-def _periodic_pad(coord, values, period, jump):
-    """Extend a periodic 1D field by one image point at each end (``values`` [g, ...])."""
-    coord = np.concatenate(([coord[-1] - period], coord, [coord[0] + period]))
-    values = np.concatenate((values[-1:] - jump, values, values[:1] + jump))
-    return coord, values
+def _pad_coord(coord, period):
+    """Periodic grid extended by the last point's image below and the first point's image above."""
+    return np.concatenate(([coord[-1] - period], coord, [coord[0] + period]))
 
 
 def _profile_gradient(fields, velocity):
@@ -113,8 +111,9 @@ def _profile_gradient(fields, velocity):
     axis, period = fields.attrs["axis"], fields.attrs["period"]
     grad = np.zeros(velocity.shape + (fields.dim,))
     if period > 0.0:
-        c, v = _periodic_pad(coord, velocity, period, np.asarray(fields.attrs["image_velocity"]))
-        grad[..., axis] = np.gradient(v, c, axis=0)[1:-1]
+        jump = np.asarray(fields.attrs["image_velocity"])
+        padded = np.concatenate((velocity[-1:] - jump, velocity, velocity[:1] + jump))
+        grad[..., axis] = np.gradient(padded, _pad_coord(coord, period), axis=0)[1:-1]
     elif coord.size >= 2:
         grad[..., axis] = np.gradient(velocity, coord, axis=0)
     else:
@@ -142,6 +141,13 @@ def _axisym_gradient(fields, velocity):
     return grad
 
 
+def velocity(data):
+    """``V = j / rho`` [..., D] from a fields dict (NaN where the density vanishes)."""
+    rho = data["density"][..., None]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(rho > 0.0, data["momentum"] / np.where(rho > 0.0, rho, 1.0), np.nan)
+
+
 def complete(fields):
     """Fill the derived fields from the deposited ones, in place; returns ``fields``.
 
@@ -154,9 +160,7 @@ def complete(fields):
     ``gdot_z = dV_phi/dz`` in the split-bottom cell, seed 001 eq. 1).
     """
     d = fields.data
-    with np.errstate(invalid="ignore", divide="ignore"):
-        rho = d["density"][..., None]
-        d["velocity"] = np.where(rho > 0.0, d["momentum"] / np.where(rho > 0.0, rho, 1.0), np.nan)
+    d["velocity"] = velocity(d)
     d["stress"] = d["kinetic_stress"] + d["contact_stress"]
     if fields.geometry == "profile":
         d["velocity_gradient"] = _profile_gradient(fields, d["velocity"])
@@ -175,12 +179,11 @@ def _weights_1d(coord, y, period, nearest):
     """Interpolation indices [n, 2] and weights [n, 2] on a (possibly periodic) sorted 1D grid."""
     g = coord.size
     if period > 0.0:
-        c = np.concatenate(([coord[-1] - period], coord, [coord[0] + period]))
+        c = _pad_coord(coord, period)
         y = coord[0] + np.mod(y - coord[0], period)
-        k = np.clip(np.searchsorted(c, y, side="right") - 1, 0, g)
-        idx = np.stack((k - 1, k), axis=1)  # padded index -> original index
-        idx = np.mod(idx, g)
-        image = np.stack((np.where(k == 0, -1, 0), np.where(k == g, 1, 0)), axis=1)
+        k = np.clip(np.searchsorted(c, y, side="right") - 1, 1, g)  # c[k] <= y < c[k + 1]
+        idx = np.stack((k - 1, np.mod(k, g)), axis=1)  # padded index -> original index
+        image = np.stack((np.zeros_like(k), (k == g).astype(k.dtype)), axis=1)  # c[g + 1] is node 0's image above
         lo, hi = c[k], c[k + 1]
     else:
         k = np.clip(np.searchsorted(coord, y, side="right") - 1, 0, max(g - 2, 0))
