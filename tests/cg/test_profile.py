@@ -178,6 +178,14 @@ def test_profile_matches_naive(name, periodic):
     assert f.units["contact_stress"] == "Pa" and f.units["density"] == "kg m^-3"
 
 
+def test_snapshot_without_contacts():
+    snap = random_gas(seed=13, periodic=(True, False))
+    snap.contacts = snap.contacts.select(np.zeros(len(snap.contacts), dtype=bool))
+    f = cg.profile(snap, np.linspace(1.0, 7.0, 7), width=0.5)
+    np.testing.assert_array_equal(f.data["contact_stress"], 0.0)
+    np.testing.assert_array_equal(cg.cell(snap).data["contact_stress"], 0.0)
+
+
 def test_include_walls_counts_wall_grains():
     snap = random_gas(seed=12, n_walls=5, periodic=(True, False))
     y, wt = quadrature(breaks_of(snap, 1, 1.5), -3.0, 11.0)

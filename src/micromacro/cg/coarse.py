@@ -127,11 +127,9 @@ def _fabric_per_particle(snap, dep):
     """``V_i sum_{c in i} n (x) n`` [n, D, D] for deposited grains (zeros elsewhere)."""
     c = snap.contacts
     dim = snap.dim
-    nn = (c.normal[:, :, None] * c.normal[:, None, :]).reshape(len(c), dim * dim)
+    nn = _outer(c.normal, c.normal)
     out = np.zeros((snap.n, dim * dim))
-    ends = [(c.i, np.ones(len(c), dtype=bool))]
-    ends.append((np.where(c.j < 0, 0, c.j), c.j >= 0))
-    for idx, valid in ends:
+    for idx, valid in ((c.i, np.ones(len(c), dtype=bool)), (np.where(c.j < 0, 0, c.j), c.j >= 0)):
         keep = valid & dep[idx]
         for k in range(dim * dim):
             out[:, k] += np.bincount(idx[keep], weights=nn[keep, k], minlength=snap.n)
@@ -139,7 +137,8 @@ def _fabric_per_particle(snap, dep):
 
 
 def _outer(a, b):
-    return (a[:, :, None] * b[:, None, :]).reshape(len(a), -1)
+    """Row-wise outer products, flattened: [n, Da * Db]."""
+    return (a[:, :, None] * b[:, None, :]).reshape(len(a), a.shape[1] * b.shape[1])
 
 
 def _particle_values(snap, dep):
