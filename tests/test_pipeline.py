@@ -1,0 +1,101 @@
+"""The workflow end to end: the smoke chain through Snakemake's CLI, real simulations included.
+
+Runs the smoke config twice into two directories and compares every artifact
+byte for byte (perf records, logs and benchmarks are measurements and differ);
+checks the plans of the default study and of single targets, and that a bad
+config stops the workflow naming the key.
+"""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import h5py
+import pytest
+
+from micromacro.io.provenance import read
+
+ROOT = Path(__file__).resolve().parents[1]
+MEASURED = (".perf.json", ".log", ".tsv")
+
+
+def snakemake(workdir, *args, configfile="smoke.yaml", check=True):
+    cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(workdir),
+           "--configfile", str(ROOT / "config" / configfile), *args]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-5000:]}")
+    return proc
+
+
+def artifacts(workdir):
+    results = Path(workdir) / "results"
+    return sorted(p.relative_to(results) for p in results.rglob("*") if p.is_file() and not p.name.endswith(MEASURED))
+
+
+@pytest.fixture(scope="module")
+def smoke_twice(tmp_path_factory):
+    dirs = [tmp_path_factory.mktemp(f"smoke{k}") for k in range(2)]
+    for d in dirs:
+        snakemake(d, "--cores", "2")
+    return dirs
+
+
+def test_smoke_chain_builds_every_stage(smoke_twice):
+    names = {str(p) for p in artifacts(smoke_twice[0])}
+    assert {"packings/plane_shear.h5", "runs/plane_shear/v1.h5", "runs/plane_shear/v2.5.h5",
+            "fields/plane_shear/v1.h5", "fits/plane_shear/steady.csv", "fits/plane_shear/mu_I.json",
+            "figures/s1_fig13_mu_I.png", "figures/s1_fig13_mu_I.pdf"} <= names
+    logs = Path(smoke_twice[0]) / "results" / "logs"
+    assert "particle-steps/s" in (logs / "runs" / "plane_shear" / "v1.log").read_text()
+
+
+def test_smoke_chain_rebuilds_byte_for_byte(smoke_twice):
+    first, second = artifacts(smoke_twice[0]), artifacts(smoke_twice[1])
+    assert first == second
+    for rel in first:
+        a = (Path(smoke_twice[0]) / "results" / rel).read_bytes()
+        b = (Path(smoke_twice[1]) / "results" / rel).read_bytes()
+        assert a == b, f"{rel} differs between two builds of the same config"
+
+
+def test_artifacts_carry_provenance(smoke_twice):
+    results = Path(smoke_twice[0]) / "results"
+    with h5py.File(results / "runs" / "plane_shear" / "v1.h5", "r") as h5:
+        record = read(h5)
+        assert h5.attrs["schema"] == 1
+    assert record["params"]["scene"]["contact"]["kappa"] == 1000.0
+    assert set(record["packages"]) >= {"numpy", "numba", "h5py"}
+    assert record["stats"]["steps"] > 0 and record["stats"]["particle_steps"] > 0
+    assert isinstance(record["dirty"], bool) and record["code_version"]
+    perf = json.loads((results / "runs" / "plane_shear" / "v1.perf.json").read_text())
+    assert perf["particle_steps_per_s"] > 0 and perf["wall_time_s"] > 0
+    fits = json.loads((results / "fits" / "plane_shear" / "mu_I.json").read_text())
+    for name in ("mu_prime", "mu_e", "mu_star"):
+        report = fits["fits"][name]
+        assert set(report["params"]) == {"mu_s", "mu_2", "I0"}
+        assert report["reliable"] is False  # two velocities cannot fit three parameters: flagged, not hidden
+        assert any("points" in why for why in report["why"])
+
+
+def test_default_study_plans_every_stage(tmp_path):
+    out = snakemake(tmp_path, "-n", "--cores", "2", configfile="config.yaml").stdout
+    for rule in ("plane_shear_packing", "plane_shear_run", "plane_shear_fields", "plane_shear_rheology",
+                 "s1_fig13_mu_I", "all"):
+        assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
+    assert out.count("rule plane_shear_run:") == 5
+
+
+def test_one_target_plans_only_what_it_needs(tmp_path):
+    out = snakemake(tmp_path, "-n", "--cores", "2", "results/runs/plane_shear/v1.h5").stdout
+    assert "rule plane_shear_packing:" in out and out.count("rule plane_shear_run:") == 1
+    assert "plane_shear_fields" not in out and "s1_fig13_mu_I" not in out
+
+
+def test_bad_config_stops_with_the_key(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("plane_shear:\n  contact:\n    kappa: -5\n")
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path),
+                           "-n", "--configfile", str(bad)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode != 0
+    assert "plane_shear.contact.kappa" in proc.stdout + proc.stderr

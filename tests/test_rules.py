@@ -1,0 +1,88 @@
+"""Rule plumbing: dispatch by rule name, errors naming the rule, atomic outputs, progress, provenance."""
+import logging
+from types import SimpleNamespace
+
+import h5py
+import pytest
+
+from micromacro import pipeline
+from micromacro.io.atomic import atomic_h5, create_dataset, write_json
+from micromacro.io.provenance import config_hash, provenance
+from micromacro.progress import Progress
+
+
+class Named(dict):
+    """Stand-in for Snakemake's named lists (``.items()`` and ``len``)."""
+
+
+def job(rule, **fields):
+    base = dict(input=Named(), output=Named(), params=Named(), wildcards=Named(), log=[], threads=1)
+    base.update(fields)
+    return SimpleNamespace(rule=rule, **base)
+
+
+def test_every_rule_of_the_workflow_has_its_function():
+    from pathlib import Path
+    import re
+
+    rules = Path(__file__).resolve().parents[1] / "rules"
+    names = set(re.findall(r"^rule (\w+):", "".join(p.read_text() for p in rules.glob("*.smk")), re.M))
+    assert names and names <= set(pipeline.RULES)
+
+
+def test_unknown_rule_is_named():
+    with pytest.raises(pipeline.RuleError, match="rule no_such_rule"):
+        pipeline.run_rule(job("no_such_rule"))
+
+
+def test_failing_rule_names_rule_and_cause_and_logs_traceback(tmp_path):
+    log = tmp_path / "rule.log"
+    broken = job("plane_shear_fields", input=Named(run=str(tmp_path / "missing.h5")),
+                 output=Named(fields=str(tmp_path / "f.h5")), params=Named(scene={}), log=[str(log)])
+    with pytest.raises(pipeline.RuleError, match="rule plane_shear_fields: KeyError"):
+        pipeline.run_rule(broken)
+    assert "Traceback" in log.read_text()
+    assert not (tmp_path / "f.h5").exists()
+
+
+def test_interrupted_write_leaves_no_artifact(tmp_path):
+    target = tmp_path / "a.h5"
+    with pytest.raises(RuntimeError):
+        with atomic_h5(target) as h5:
+            create_dataset(h5, "x", [1.0, 2.0])
+            raise RuntimeError("interrupted")
+    assert list(tmp_path.iterdir()) == []
+    with atomic_h5(target) as h5:
+        create_dataset(h5, "x", [1.0, 2.0])
+    with h5py.File(target) as h5:
+        assert list(h5["x"][()]) == [1.0, 2.0]
+    assert [p.name for p in tmp_path.iterdir()] == ["a.h5"]
+
+
+def test_json_is_sorted_and_stable(tmp_path):
+    write_json(tmp_path / "a.json", {"b": 1, "a": [1.5]})
+    write_json(tmp_path / "b.json", {"a": [1.5], "b": 1})
+    assert (tmp_path / "a.json").read_bytes() == (tmp_path / "b.json").read_bytes()
+
+
+def test_provenance_hash_depends_only_on_values():
+    a, b = {"x": 1, "y": {"z": 2}}, {"y": {"z": 2}, "x": 1}
+    assert config_hash(a) == config_hash(b) != config_hash({"x": 2, "y": {"z": 2}})
+    record = provenance(a, seed=3, steps=10)
+    assert record["seed"] == 3 and record["stats"] == {"steps": 10}
+    assert record["code_version"] and "numba" in record["packages"]
+
+
+def test_progress_reports_rate_and_eta(caplog):
+    now = [0.0]
+    logger = logging.getLogger("progress-test")
+    logger.propagate = True
+    progress = Progress(logger, "run", total_steps=1000, n_particles=10, interval=5.0, clock=lambda: now[0])
+    with caplog.at_level(logging.INFO, logger="progress-test"):
+        now[0] = 1.0
+        progress.update(100, 0.1)  # within the interval: silent
+        now[0] = 10.0
+        progress.update(500, 0.5)
+    assert len(caplog.records) == 1
+    message = caplog.records[0].getMessage()
+    assert "step 500/1000" in message and "500 particle-steps/s" in message and "ETA 10 s" in message
