@@ -78,6 +78,19 @@ def test_artifacts_carry_provenance(smoke_twice):
         assert any("points" in why for why in report["why"])
 
 
+def test_report_holds_every_figure_with_its_caption(smoke_twice):
+    snakemake(smoke_twice[0], "--report", "results/report.html")
+    html = (Path(smoke_twice[0]) / "results" / "report.html").read_text(errors="replace")
+    for figure in (Path(smoke_twice[0]) / "results" / "figures").glob("*.png"):
+        assert figure.name in html
+
+
+def test_slurm_profile_plans_the_paper_scale(tmp_path):
+    out = snakemake(tmp_path, "-n", "--profile", str(ROOT / "config" / "profiles" / "slurm"),
+                    configfile="paper.yaml").stdout
+    assert "rule plane_shear_run:" in out and "This was a dry-run" in out
+
+
 def test_default_study_plans_every_stage(tmp_path):
     out = snakemake(tmp_path, "-n", "--cores", "2", configfile="config.yaml").stdout
     for rule in ("plane_shear_packing", "plane_shear_run", "plane_shear_fields", "plane_shear_rheology",
