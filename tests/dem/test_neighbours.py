@@ -48,7 +48,7 @@ def test_verlet_list_equals_naive(dim, le_rate, packing2d, packing3d):
     assert set(zip(c.i.tolist(), c.j.tolist())) == touching
     assert len(touching) > 50
     # a fresh build holds exactly the pairs within r_i + r_j + skin
-    rebuild(sim._ps, sim._boxp, sim._nl, sim._fl, sim.t)
+    rebuild(sim._ps, sim._boxp, sim._nl, sim._fl, sim._ws, sim.t)
     snap = sim.snapshot()
     near = naive_dem.pairs_within(snap.x, snap.radius, *args, extra=SKIN)
     assert set(_list_pairs(sim)) == near

@@ -29,8 +29,9 @@ from micromacro.kernels import FASTMATH, N_CHUNKS, jit
 
 #: Rigid walls: ``vel``, ``disp``, ``force`` [nw, dim] (velocity, displacement since start,
 #: contact force on the wall); ``axis`` int64[nw] (servo axis or -1); ``sp`` [nw, 3] (servo_force,
-#: servo_mass, servo_damping); ``part`` [N_CHUNKS, nw, dim] per-chunk partial force sums.
-WallS = namedtuple("WallS", "vel disp force axis sp part")
+#: servo_mass, servo_damping); ``part`` [N_CHUNKS, nw, dim] per-chunk partial force sums;
+#: ``members`` int64[n_glued] internal indices of all glued grains (refreshed at every sort).
+WallS = namedtuple("WallS", "vel disp force axis sp part members")
 #: Flat walls: ``axis`` int64[nf], ``pos``, ``side`` [nf]; ``hist`` [nf, n, hd] per-grain
 #: tangential spring; ``force`` [nf, dim] force of the grains on the wall; ``pf`` [nf, n, dim]
 #: recorded per-grain force (by grain on wall, at the last step of a chunk); ``part``
@@ -104,7 +105,8 @@ def wall_arrays(walls, dim, mass, group):
                 raise ValueError("servo_mass must be positive")
     if np.any(group >= nw):
         raise ValueError("a grain is glued to a wall that is not declared")
-    return WallS(vel, np.zeros((nw, dim)), np.zeros((nw, dim)), axis, sp, np.zeros((N_CHUNKS, nw, dim)))
+    members = np.nonzero(group >= 0)[0].astype(np.int64)
+    return WallS(vel, np.zeros((nw, dim)), np.zeros((nw, dim)), axis, sp, np.zeros((N_CHUNKS, nw, dim)), members)
 
 
 def flat_arrays(flat_walls, dim, n, hd):
@@ -129,63 +131,82 @@ def le_offset(t, box):
     return s - box.L[0] * np.floor(s / box.L[0])
 
 
+@jit(inline="always")
+def geom(box, off):
+    """Geometry tuple of :func:`image`: (L_x, L_y, L_z, per_x, per_y, per_z, LE offset) as floats."""
+    return (box.L[0], box.L[1], box.L[2], float(box.periodic[0]), float(box.periodic[1]), float(box.periodic[2]), off)
+
+
+@jit(inline="always")
+def wgeom(box, off):
+    """Geometry tuple of :func:`wrap`: (lo x3, L x3, per x3, le_rate L_y, offset)."""
+    return (box.lo[0], box.lo[1], box.lo[2], box.L[0], box.L[1], box.L[2], float(box.periodic[0]),
+            float(box.periodic[1]), float(box.periodic[2]), box.geo[1], off)
+
+
 @jit(fastmath=FASTMATH, inline="always")
-def image(dx, dy, dz, box, off):
-    """Minimum image of a separation ``x_j - x_i``.
+def image(dx, dy, dz, g):
+    """Minimum image of a separation ``x_j - x_i`` (``g`` from :func:`geom`).
 
     Returns ``(dx, dy, dz, s)`` with ``s`` in {-1, 0, 1}: j's image was taken ``s`` periods up in y,
     so its velocity is ``v_j + s * le_rate * L_y`` along x (Lees–Edwards).
     """
-    s = 0
-    if box.periodic[1]:
-        ly = box.L[1]
+    s = 0.0
+    if g[4] != 0.0:
+        ly = g[1]
         if dy > 0.5 * ly:
             dy -= ly
-            dx -= off
-            s = -1
+            dx -= g[6]
+            s = -1.0
         elif dy < -0.5 * ly:
             dy += ly
-            dx += off
-            s = 1
-    if box.periodic[0]:
-        lx = box.L[0]
-        dx -= lx * np.floor(dx / lx + 0.5)
-    if box.periodic[2]:
-        lz = box.L[2]
-        dz -= lz * np.floor(dz / lz + 0.5)
+            dx += g[6]
+            s = 1.0
+    if g[3] != 0.0:
+        dx -= g[0] * np.floor(dx / g[0] + 0.5)
+    if g[5] != 0.0:
+        dz -= g[2] * np.floor(dz / g[2] + 0.5)
     return dx, dy, dz, s
 
 
 @jit(fastmath=FASTMATH, inline="always")
-def wrap(x, v, i, box, off, dim):
-    """Wrap grain i into the box (Lees–Edwards remap of x and v_x on crossing y)."""
-    if box.geo[1] != 0.0:
-        y = x[i, 1]
-        if y >= box.lo[1] + box.L[1]:
-            x[i, 1] = y - box.L[1]
-            x[i, 0] -= off
-            v[i, 0] -= box.geo[1]
-        elif y < box.lo[1]:
-            x[i, 1] = y + box.L[1]
-            x[i, 0] += off
-            v[i, 0] += box.geo[1]
-    for d in range(dim):
-        if box.periodic[d]:
-            u = x[i, d] - box.lo[d]
-            if u < 0.0 or u >= box.L[d]:
-                u -= box.L[d] * np.floor(u / box.L[d])
-                if u >= box.L[d]:  # round-off of a tiny negative u
-                    u = 0.0
-                x[i, d] = box.lo[d] + u
+def _wrap1(u, lo, L):
+    u -= lo
+    if u < 0.0 or u >= L:
+        u -= L * np.floor(u / L)
+        if u >= L:  # round-off of a tiny negative u
+            u = 0.0
+    return lo + u
+
+
+@jit(fastmath=FASTMATH, inline="always")
+def wrap(x0, x1, x2, vx, w):
+    """Position wrapped into the box and v_x remapped (Lees–Edwards) (``w`` from :func:`wgeom`)."""
+    if w[9] != 0.0:
+        if x1 >= w[1] + w[4]:
+            x1 -= w[4]
+            x0 -= w[10]
+            vx -= w[9]
+        elif x1 < w[1]:
+            x1 += w[4]
+            x0 += w[10]
+            vx += w[9]
+    if w[6] != 0.0:
+        x0 = _wrap1(x0, w[0], w[3])
+    if w[7] != 0.0:
+        x1 = _wrap1(x1, w[1], w[4])
+    if w[8] != 0.0:
+        x2 = _wrap1(x2, w[2], w[5])
+    return x0, x1, x2, vx
 
 
 @jit(inline="always")
-def outside(x, i, box, dim):
-    """True if grain i left the domain on a non-periodic axis (or its position is not finite)."""
+def outside(x0, x1, x2, w, dim):
+    """True if a position left the domain on a non-periodic axis or is not finite."""
     for d in range(dim):
-        u = x[i, d] - box.lo[d]
-        if not (u >= 0.0 and u <= box.L[d]):
-            if box.periodic[d] == 0 or not (u == u):
+        u = (x0 if d == 0 else (x1 if d == 1 else x2)) - w[d]
+        if not (u >= 0.0 and u <= w[3 + d]):
+            if w[6 + d] == 0.0 or not (u == u):
                 return True
     return False
 
@@ -210,52 +231,33 @@ def reduce_parts(part, out):
                 out[k, d] += part[c, k, d]
 
 
-@jit(fastmath=FASTMATH, inline="always")
-def flat_wall_force(ps, fl, k, i, model, par, dt, record, dim):
-    """Force by flat wall k on grain i (and torque), updating its history; zero if apart.
+@jit(fastmath=FASTMATH)
+def flat_wall_force(a, side, h, r, m, v0, v1, v2, w0, w1, w2, h0, h1, h2, ids, pr, dt, dim):
+    """Force by a flat wall (normal axis ``a``, grains on ``side``) on a grain at distance ``h < r``.
 
-    Returns ``(f0, f1, f2, t0, t1, t2, overlap_fraction)``; the force on the wall is minus it.
+    ``v*`` the grain's velocity, ``w*`` its angular velocity (zeros without rotation), ``h*`` its
+    tangential spring with this wall. Returns ``(f0, f1, f2, t0, t1, t2, h0, h1, h2)``: force and
+    torque on the grain and the updated spring; the force on the wall is minus the force.
     """
-    a = fl.axis[k]
-    side = fl.side[k]
-    h = (ps.x[i, a] - fl.pos[k]) * side  # distance centre-plane
-    r = ps.radius[i]
-    if h >= r:
-        fl.hist[k, i, :] = 0.0
-        if record:
-            fl.pf[k, i, :] = 0.0
-        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     delta = r - h
-    rot = ps.om.shape[1] > 0
-    meff = ps.mass[i]
     f0 = 0.0
     f1 = 0.0
     f2 = 0.0
     t0 = 0.0
     t1 = 0.0
     t2 = 0.0
+    n0 = -side if a == 0 else 0.0
+    n1 = -side if a == 1 else 0.0
+    n2 = -side if a == 2 else 0.0
     if dim == 2:
-        nx = 0.0
-        ny = 0.0
-        if a == 0:
-            nx = -side
-        else:
-            ny = -side
-        w = r * ps.om[i, 0] if rot else 0.0
-        fn, ft = law_2d(nx, ny, delta, -ps.v[i, 0], -ps.v[i, 1], w, meff, fl.hist[k], i, model, par, dt)
-        # force on the wall (j): fn n + ft t ; on the grain: minus that
-        f0 = -(fn * nx - ft * ny)
-        f1 = -(fn * ny + ft * nx)
+        fn, ft, h0 = law_2d(n0, n1, delta, -v0, -v1, r * w0, m, h0, ids, pr, dt)
+        # force on the wall (j): fn n + ft t with t = (-n_y, n_x); on the grain: minus that
+        f0 = -(fn * n0 - ft * n1)
+        f1 = -(fn * n1 + ft * n0)
         t0 = -r * ft
     else:
-        n0 = -side if a == 0 else 0.0
-        n1 = -side if a == 1 else 0.0
-        n2 = -side if a == 2 else 0.0
-        wx = r * ps.om[i, 0] if rot else 0.0
-        wy = r * ps.om[i, 1] if rot else 0.0
-        wz = r * ps.om[i, 2] if rot else 0.0
-        fn, ftx, fty, ftz = law_3d(n0, n1, n2, delta, -ps.v[i, 0], -ps.v[i, 1], -ps.v[i, 2],
-                                   wx, wy, wz, meff, fl.hist[k], i, model, par, dt)
+        fn, ftx, fty, ftz, h0, h1, h2 = law_3d(n0, n1, n2, delta, -v0, -v1, -v2, r * w0, r * w1, r * w2, m,
+                                               h0, h1, h2, ids, pr, dt)
         f0 = -(fn * n0 + ftx)
         f1 = -(fn * n1 + fty)
         f2 = -(fn * n2 + ftz)
@@ -263,9 +265,4 @@ def flat_wall_force(ps, fl, k, i, model, par, dt, record, dim):
         t0 = -r * (n1 * ftz - n2 * fty)
         t1 = -r * (n2 * ftx - n0 * ftz)
         t2 = -r * (n0 * fty - n1 * ftx)
-    if record:
-        fl.pf[k, i, 0] = -f0
-        fl.pf[k, i, 1] = -f1
-        if dim == 3:
-            fl.pf[k, i, 2] = -f2
-    return f0, f1, f2, t0, t1, t2, delta / (2.0 * r)
+    return f0, f1, f2, t0, t1, t2, h0, h1, h2

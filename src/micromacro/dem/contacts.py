@@ -47,7 +47,7 @@ from micromacro.kernels import FASTMATH, jit
 # --- slot indices into the model id vector -------------------------------------------------
 S_NORMAL, S_DAMPING, S_TANGENTIAL, S_ROLLING, S_COHESION = range(5)
 # --- indices into the parameter vector ------------------------------------------------------
-P_KN, P_KT, P_MU, P_CN, P_CT, P_E, P_BETA, P_GN, P_GT = range(9)
+P_KN, P_KT, P_MU, P_CN, P_CT, P_E, P_BETA, P_GN, P_GT, P_IKT = range(10)
 N_PAR = 16  # room for rolling / cohesion coefficients
 
 #: keyword -> id, per slot. One row per sub-model.
@@ -175,6 +175,7 @@ class ContactModel:
         p[P_CN], p[P_CT] = 2 * b * np.sqrt(self.kn), 2 * b * np.sqrt(self.kt)
         p[P_E], p[P_BETA] = self.restitution, b
         p[P_GN], p[P_GT] = self.rates(m_ref)
+        p[P_IKT] = 1.0 / self.kt if self.kt > 0 else 0.0
         return p
 
     def collision_time(self, m_eff, m_ref=None):
@@ -188,38 +189,50 @@ class ContactModel:
 
 
 # --- slot kernels ----------------------------------------------------------------------------
+# Kernels of the hot loop take scalars and tuples of scalars only (``ids`` UniTuple(int64, 5),
+# ``pr`` UniTuple(float64, N_PAR) from :func:`as_tuples`): passing arrays to a callee inside a loop
+# costs atomic reference-count updates per call, which made the pair loop 15x slower.
+@jit(inline="always")
+def as_tuples(model, par):
+    """(ids, pr): the model id vector and parameter vector as tuples of scalars."""
+    ids = (model[0], model[1], model[2], model[3], model[4])
+    pr = (par[0], par[1], par[2], par[3], par[4], par[5], par[6], par[7], par[8], par[9], par[10], par[11],
+          par[12], par[13], par[14], par[15])
+    return ids, pr
+
+
 @jit(fastmath=FASTMATH, inline="always")
-def normal_hooke(delta, par):
+def normal_hooke(delta, pr):
     """Linear spring ``k_n delta``."""
-    return par[P_KN] * delta
+    return pr[P_KN] * delta
 
 
 @jit(fastmath=FASTMATH, inline="always")
-def normal_force(mid, delta, par):
+def normal_force(mid, delta, pr):
     """Elastic normal force of slot *normal* (dispatch on id)."""
-    return normal_hooke(delta, par)
+    return normal_hooke(delta, pr)
 
 
 @jit(fastmath=FASTMATH, inline="always")
-def damping_coeffs(mid, meff, par):
+def damping_coeffs(mid, meff, pr):
     """(d_n, d_t) viscous coefficients (force/velocity) of slot *damping*."""
     if mid == 0:
         s = np.sqrt(meff)
-        return par[P_CN] * s, par[P_CT] * s
+        return pr[P_CN] * s, pr[P_CT] * s
     elif mid == 1:
-        return meff * par[P_GN], meff * par[P_GT]
+        return meff * pr[P_GN], meff * pr[P_GT]
     return 0.0, 0.0
 
 
 @jit(fastmath=FASTMATH, inline="always")
-def cohesion_force(mid, delta, par):
+def cohesion_force(mid, delta, pr):
     """Attractive normal force of slot *cohesion* (subtracted from f_n); ``none`` -> 0."""
     return 0.0
 
 
 # --- the law, written once per dimension ----------------------------------------------------
 @jit(fastmath=FASTMATH, inline="always")
-def law_2d(nx, ny, delta, vx, vy, wsum, meff, hist, p, model, par, dt):
+def law_2d(nx, ny, delta, vx, vy, wsum, meff, xi, ids, pr, dt):
     """Force of one 2D contact by i on j.
 
     Parameters
@@ -234,62 +247,61 @@ def law_2d(nx, ny, delta, vx, vy, wsum, meff, hist, p, model, par, dt):
         ``r_i w_i + r_j w_j`` (z angular velocities; 0 without rotation).
     meff : float
         Effective mass.
-    hist : ndarray [m, 1]
-        Tangential spring history; row ``p`` is read and updated.
-    model, par : ndarray
-        Model ids and parameters.
+    xi : float
+        Tangential spring (along ``t = (-n_y, n_x)``) before the step.
+    ids, pr : tuple
+        Model ids and parameters (:func:`as_tuples`).
     dt : float
         Time step.
 
     Returns
     -------
-    fn, ft : float
-        Normal force along n and tangential force along ``t = (-n_y, n_x)`` on j. Torques:
-        ``tau_i = -r_i ft``, ``tau_j = -r_j ft``.
+    fn, ft, xi : float
+        Normal force along n and tangential force along t on j, and the updated spring.
+        Torques: ``tau_i = -r_i ft``, ``tau_j = -r_j ft``.
     """
     vn = vx * nx + vy * ny
-    dn, dtc = damping_coeffs(model[S_DAMPING], meff, par)
-    fn = normal_force(model[S_NORMAL], delta, par) - dn * vn
-    if model[S_COHESION] != 0:
-        fn -= cohesion_force(model[S_COHESION], delta, par)
+    dn, dtc = damping_coeffs(ids[S_DAMPING], meff, pr)
+    fn = normal_force(ids[S_NORMAL], delta, pr) - dn * vn
+    if ids[S_COHESION] != 0:
+        fn -= cohesion_force(ids[S_COHESION], delta, pr)
     ft = 0.0
-    if model[S_TANGENTIAL] != 0:
-        kt = par[P_KT]
+    if ids[S_TANGENTIAL] != 0:
+        kt = pr[P_KT]
         vt = -vx * ny + vy * nx - wsum
-        xi = hist[p, 0] + vt * dt
+        xi = xi + vt * dt
         ft = -kt * xi - dtc * vt
-        lim = par[P_MU] * abs(fn)
+        lim = pr[P_MU] * abs(fn)
         if abs(ft) > lim:
             ft = lim if ft > 0 else -lim
-            xi = -(ft + dtc * vt) / kt
-        hist[p, 0] = xi
-    return fn, ft
+            xi = -(ft + dtc * vt) * pr[P_IKT]
+    return fn, ft, xi
 
 
 @jit(fastmath=FASTMATH, inline="always")
-def law_3d(nx, ny, nz, delta, vx, vy, vz, wx, wy, wz, meff, hist, p, model, par, dt):
+def law_3d(nx, ny, nz, delta, vx, vy, vz, wx, wy, wz, meff, hx, hy, hz, ids, pr, dt):
     """Force of one 3D contact by i on j.
 
     Parameters as :func:`law_2d`, with ``(vx, vy, vz) = v_j - v_i``, ``(wx, wy, wz) = r_i w_i +
-    r_j w_j`` and ``hist`` [m, 3] the spring vector, first rotated into the current tangent
+    r_j w_j`` and ``(hx, hy, hz)`` the spring vector, first rotated into the current tangent
     plane keeping its length, then incremented by ``v_t dt``.
 
     Returns
     -------
-    fn, ftx, fty, ftz : float
-        Normal force along n and tangential force vector on j. Torques:
+    fn, ftx, fty, ftz, hx, hy, hz : float
+        Normal force along n, tangential force vector on j, updated spring. Torques:
         ``tau_i = -r_i n x f_t``, ``tau_j = -r_j n x f_t``.
     """
     vn = vx * nx + vy * ny + vz * nz
-    dn, dtc = damping_coeffs(model[S_DAMPING], meff, par)
-    fn = normal_force(model[S_NORMAL], delta, par) - dn * vn
-    if model[S_COHESION] != 0:
-        fn -= cohesion_force(model[S_COHESION], delta, par)
+    dn, dtc = damping_coeffs(ids[S_DAMPING], meff, pr)
+    fn = normal_force(ids[S_NORMAL], delta, pr) - dn * vn
+    if ids[S_COHESION] != 0:
+        fn -= cohesion_force(ids[S_COHESION], delta, pr)
     ftx = 0.0
     fty = 0.0
     ftz = 0.0
-    if model[S_TANGENTIAL] != 0:
-        kt = par[P_KT]
+    if ids[S_TANGENTIAL] != 0:
+        kt = pr[P_KT]
         # contact-point velocity: v - w x n, tangential part
         cx = vx - (wy * nz - wz * ny)
         cy = vy - (wz * nx - wx * nz)
@@ -297,9 +309,6 @@ def law_3d(nx, ny, nz, delta, vx, vy, vz, wx, wy, wz, meff, hist, p, model, par,
         tx = cx - vn * nx
         ty = cy - vn * ny
         tz = cz - vn * nz
-        hx = hist[p, 0]
-        hy = hist[p, 1]
-        hz = hist[p, 2]
         h2 = hx * hx + hy * hy + hz * hz
         if h2 > 0.0:
             hn = hx * nx + hy * ny + hz * nz
@@ -319,16 +328,14 @@ def law_3d(nx, ny, nz, delta, vx, vy, vz, wx, wy, wz, meff, hist, p, model, par,
         fty = -kt * hy - dtc * ty
         ftz = -kt * hz - dtc * tz
         f2 = ftx * ftx + fty * fty + ftz * ftz
-        lim = par[P_MU] * abs(fn)
+        lim = pr[P_MU] * abs(fn)
         if f2 > lim * lim:
             s = lim / np.sqrt(f2)
             ftx *= s
             fty *= s
             ftz *= s
-            hx = -(ftx + dtc * tx) / kt
-            hy = -(fty + dtc * ty) / kt
-            hz = -(ftz + dtc * tz) / kt
-        hist[p, 0] = hx
-        hist[p, 1] = hy
-        hist[p, 2] = hz
-    return fn, ftx, fty, ftz
+            ikt = pr[P_IKT]
+            hx = -(ftx + dtc * tx) * ikt
+            hy = -(fty + dtc * ty) * ikt
+            hz = -(ftz + dtc * tz) * ikt
+    return fn, ftx, fty, ftz, hx, hy, hz

@@ -1,14 +1,17 @@
 """The compiled step loop: K whole steps (integrate, rebuild check, rebuild, forces) per call.
 
-This module owns the order of one time step, written once for 2D and 3D:
+This module owns the order of one time step, written once for 2D and 3D. A chunk starts with
+the servo walls' half kick, ``step += 1``, ``t = step * dt`` and
+:func:`~micromacro.dem.integrate.first_half` (kick, drift, wrap); then every step is
 
-1. servo walls: half kick with the last forces; ``step += 1``, ``t = step * dt``;
-2. :func:`~micromacro.dem.integrate.first_half` (kick, drift, wrap, guard flags);
-3. if ``2 max|disp| + |Delta LE shift| > skin``: sort by cell and rebuild the half list
-   (return to Python on overflow, which regrows and resumes mid-step);
-4. :func:`~micromacro.dem.forces.pair_forces`, then
-   :func:`~micromacro.dem.integrate.second_half` (flat walls, kick, wall sums), servo half kick;
-5. overlap guard.
+1. rebuild check ``2 max|disp| + |Delta LE shift| > skin`` -> sort by cell and rebuild the half
+   list (on overflow return to Python, which regrows and resumes mid-step);
+2. :func:`~micromacro.dem.forces.pair_forces` (parallel region 1) and the overlap guard;
+3. :func:`~micromacro.dem.integrate.finish_step` (parallel region 2): flat walls, second half
+   kick, wall force sums and -- except at the chunk's last step -- the next step's kick and drift
+   of the free grains;
+4. serial: wall forces reduced in chunk order, servo half kicks, the wall grains moved
+   (:func:`~micromacro.dem.integrate.move_glued`), guard flags.
 
 Python only runs between chunks (:class:`micromacro.dem.simulation.Simulation`). ``t`` is
 recomputed as ``step * dt`` so that trajectories do not depend on the chunk length.
@@ -20,7 +23,7 @@ import numpy as np
 from micromacro.dem.boundaries import le_offset, reduce_parts, servo_kick
 from micromacro.dem.forces import pair_forces
 from micromacro.dem.guard import BLOWUP, OK, OUTSIDE, OVERFLOW, OVERLAP
-from micromacro.dem.integrate import FLAG_BLOWUP, first_half, second_half
+from micromacro.dem.integrate import FLAG_BLOWUP, finish_step, first_half, glued_members, move_glued
 from micromacro.dem.neighbours import build_list, sort_and_extract
 from micromacro.kernels import N_CHUNKS, jit
 
@@ -45,27 +48,59 @@ def offset_at(box, t):
 
 @jit()
 def forces_and_kick(ps, box, nl, ws, fl, mdl, bufs, t, dt, hdt, record):
-    """Forces at time t and the second half kick with ``hdt`` (0: forces only).
+    """Forces at time t and the second half kick (``hdt = 0``: forces only, nothing moves).
 
-    Returns the largest overlap fraction of the step.
+    Returns the largest excess overlap ``delta - max_overlap * (mean diameter)`` of the step
+    (> 0: the guard must stop the run).
     """
     off = offset_at(box, t)
     pair_forces(ps, nl, box, mdl.ids, mdl.par, bufs.fbuf, bufs.tbuf, off, dt, record, bufs.ovp)
-    second_half(ps, fl, ws, mdl.grav, hdt, bufs.fbuf, bufs.tbuf, mdl.ids, mdl.par, dt, record, bufs.ovf)
+    finish_step(ps, fl, ws, box, mdl.grav, 2.0 * hdt, bufs.fbuf, bufs.tbuf, mdl.ids, mdl.par, record, bufs.ovf,
+                False, off, bufs.flags, bufs.dmax)
     reduce_parts(ws.part, ws.force)
     reduce_parts(fl.part, fl.force)
     servo_kick(ws, hdt)
-    m = 0.0
+    m = -np.inf
     for c in range(N_CHUNKS):
         m = max(m, bufs.ovp[c], bufs.ovf[c])
     return m
 
 
 @jit()
-def rebuild(ps, box, nl, fl, t):
+def rebuild(ps, box, nl, fl, ws, t):
     """Sort by cell, carry history, build the list. Returns pairs needed (> capacity: overflow)."""
     sort_and_extract(ps, nl, fl, box, t)
+    glued_members(ps, ws)
     return build_list(ps, nl, box, offset_at(box, t))
+
+
+@jit()
+def _flags(bufs):
+    bad = 0
+    m = 0.0
+    for c in range(N_CHUNKS):
+        if bufs.flags[c] != 0 and bad == 0:
+            bad = bufs.flags[c]
+        m = max(m, bufs.dmax[c])
+    if bad != 0:
+        return (BLOWUP if bad == FLAG_BLOWUP else OUTSIDE), m
+    return OK, m
+
+
+@jit()
+def _after_drift(ps, box, nl, fl, ws, bufs, dt, t):
+    """Wall displacement, guard flags and rebuild after a drift to time t. Returns a status."""
+    nw, dim = ws.vel.shape
+    for k in range(nw):
+        for d in range(dim):
+            ws.disp[k, d] += dt * ws.vel[k, d]
+    status, m = _flags(bufs)
+    if status != OK:
+        return status
+    if 2.0 * np.sqrt(m) + abs(box.geo[1] * t - nl.finfo[0]) > box.geo[2]:
+        if rebuild(ps, box, nl, fl, ws, t) > nl.j.shape[0]:
+            return OVERFLOW
+    return OK
 
 
 @jit()
@@ -90,36 +125,51 @@ def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record
     """
     dt = clock[1]
     hdt = 0.5 * dt
-    cap = nl.j.shape[0]
-    mo = box.geo[3]
     ctr[1] = OK
+    if nsteps <= 0:
+        return 0
+    if not resume:
+        servo_kick(ws, hdt)
+        ctr[0] += 1
+        t = ctr[0] * dt
+        clock[0] = t
+        first_half(ps, box, ws, mdl.grav, dt, offset_at(box, t), bufs.flags, bufs.dmax)
+        status = _after_drift(ps, box, nl, fl, ws, bufs, dt, t)
+        if status != OK:
+            ctr[1] = status
+            return 0
     for s in range(nsteps):
-        if not (s == 0 and resume):
-            servo_kick(ws, hdt)
-            ctr[0] += 1
-            t = ctr[0] * dt
-            clock[0] = t
-            first_half(ps, box, ws, mdl.grav, dt, offset_at(box, t), bufs.flags, bufs.dmax)
-            nw, dim = ws.vel.shape
-            for k in range(nw):
-                for d in range(dim):
-                    ws.disp[k, d] += dt * ws.vel[k, d]
-            bad = 0
-            m = 0.0
-            for c in range(N_CHUNKS):
-                if bufs.flags[c] != 0 and bad == 0:
-                    bad = bufs.flags[c]
-                m = max(m, bufs.dmax[c])
-            if bad != 0:
-                ctr[1] = BLOWUP if bad == FLAG_BLOWUP else OUTSIDE
-                return s
-            if 2.0 * np.sqrt(m) + abs(box.geo[1] * t - nl.finfo[0]) > box.geo[2]:
-                if rebuild(ps, box, nl, fl, t) > cap:
-                    ctr[1] = OVERFLOW
-                    return s
-        record = record_last and s == nsteps - 1
-        ov = forces_and_kick(ps, box, nl, ws, fl, mdl, bufs, clock[0], dt, hdt, record)
-        if ov > mo:
+        last = s == nsteps - 1
+        record = record_last and last
+        off = offset_at(box, clock[0])
+        pair_forces(ps, nl, box, mdl.ids, mdl.par, bufs.fbuf, bufs.tbuf, off, dt, record, bufs.ovp)
+        m = -np.inf
+        for c in range(N_CHUNKS):
+            m = max(m, bufs.ovp[c])
+        if m > 0.0:
             ctr[1] = OVERLAP
+            return s
+        t_next = (ctr[0] + 1) * dt
+        off_next = offset_at(box, t_next)
+        finish_step(ps, fl, ws, box, mdl.grav, dt, bufs.fbuf, bufs.tbuf, mdl.ids, mdl.par, record, bufs.ovf,
+                    not last, off_next, bufs.flags, bufs.dmax)
+        reduce_parts(ws.part, ws.force)
+        reduce_parts(fl.part, fl.force)
+        servo_kick(ws, hdt)
+        for c in range(N_CHUNKS):
+            m = max(m, bufs.ovf[c])
+        if m > 0.0:
+            ctr[1] = OVERLAP
+            return s + 1
+        if last:
+            break
+        # the free grains already drifted to t_next inside finish_step
+        servo_kick(ws, hdt)
+        ctr[0] += 1
+        clock[0] = t_next
+        move_glued(ps, ws, box, dt, off_next, bufs.flags, bufs.dmax)
+        status = _after_drift(ps, box, nl, fl, ws, bufs, dt, t_next)
+        if status != OK:
+            ctr[1] = status
             return s + 1
     return nsteps

@@ -12,8 +12,8 @@ slots are shared (:mod:`micromacro.dem.boundaries`, :mod:`micromacro.dem.contact
 import numpy as np
 from numba import prange
 
-from micromacro.dem.boundaries import image
-from micromacro.dem.contacts import law_2d, law_3d
+from micromacro.dem.boundaries import geom, image
+from micromacro.dem.contacts import as_tuples, law_2d, law_3d
 from micromacro.kernels import FASTMATH, N_CHUNKS, jit
 
 
@@ -22,7 +22,10 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     U = box.geo[1]
     rot = ps.om.shape[1] > 0
     hd = nl.hist.shape[1]
-    ovmax = 0.0
+    g = geom(box, off)
+    ids, pr = as_tuples(model, par)
+    mo = box.geo[3]
+    ovmax = -np.inf
     for i in range(nl.chunk[c], nl.chunk[c + 1]):
         xi = ps.x[i, 0]
         yi = ps.x[i, 1]
@@ -36,7 +39,7 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
         ti = 0.0
         for p in range(nl.start[i], nl.start[i + 1]):
             j = nl.j[p]
-            dx, dy, dz, s = image(ps.x[j, 0] - xi, ps.x[j, 1] - yi, 0.0, box, off)
+            dx, dy, dz, s = image(ps.x[j, 0] - xi, ps.x[j, 1] - yi, 0.0, g)
             rj = ps.radius[j]
             rs = ri + rj
             r2 = dx * dx + dy * dy
@@ -60,7 +63,10 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
                 meff = 1.0 / sm
             else:
                 meff = ps.mass[i] * ps.mass[j] / (ps.mass[i] + ps.mass[j])
-            fn, ft = law_2d(nx, ny, delta, dvx, dvy, wsum, meff, nl.hist, p, model, par, dt)
+            xi0 = nl.hist[p, 0] if hd > 0 else 0.0
+            fn, ft, xi0 = law_2d(nx, ny, delta, dvx, dvy, wsum, meff, xi0, ids, pr, dt)
+            if hd > 0:
+                nl.hist[p, 0] = xi0
             fx = fn * nx - ft * ny
             fy = fn * ny + ft * nx
             fb[j, 0] += fx
@@ -70,7 +76,7 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
             if rot:
                 tb[j, 0] -= rj * ft
                 ti -= ri * ft
-            q = delta / rs
+            q = delta - mo * rs
             if q > ovmax:
                 ovmax = q
             if record:
@@ -88,7 +94,10 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     U = box.geo[1]
     rot = ps.om.shape[1] > 0
     hd = nl.hist.shape[1]
-    ovmax = 0.0
+    g = geom(box, off)
+    ids, pr = as_tuples(model, par)
+    mo = box.geo[3]
+    ovmax = -np.inf
     for i in range(nl.chunk[c], nl.chunk[c + 1]):
         xi = ps.x[i, 0]
         yi = ps.x[i, 1]
@@ -114,7 +123,7 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
         tzi = 0.0
         for p in range(nl.start[i], nl.start[i + 1]):
             j = nl.j[p]
-            dx, dy, dz, s = image(ps.x[j, 0] - xi, ps.x[j, 1] - yi, ps.x[j, 2] - zi, box, off)
+            dx, dy, dz, s = image(ps.x[j, 0] - xi, ps.x[j, 1] - yi, ps.x[j, 2] - zi, g)
             rj = ps.radius[j]
             rs = ri + rj
             r2 = dx * dx + dy * dy + dz * dz
@@ -150,7 +159,20 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
                 meff = 1.0 / sm
             else:
                 meff = ps.mass[i] * ps.mass[j] / (ps.mass[i] + ps.mass[j])
-            fn, ftx, fty, ftz = law_3d(nx, ny, nz, delta, dvx, dvy, dvz, wx, wy, wz, meff, nl.hist, p, model, par, dt)
+            if hd > 0:
+                hx = nl.hist[p, 0]
+                hy = nl.hist[p, 1]
+                hz = nl.hist[p, 2]
+            else:
+                hx = 0.0
+                hy = 0.0
+                hz = 0.0
+            fn, ftx, fty, ftz, hx, hy, hz = law_3d(nx, ny, nz, delta, dvx, dvy, dvz, wx, wy, wz, meff, hx, hy, hz,
+                                                   ids, pr, dt)
+            if hd > 0:
+                nl.hist[p, 0] = hx
+                nl.hist[p, 1] = hy
+                nl.hist[p, 2] = hz
             fx = fn * nx + ftx
             fy = fn * ny + fty
             fz = fn * nz + ftz
@@ -171,7 +193,7 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
                 txi -= ri * cx
                 tyi -= ri * cy
                 tzi -= ri * cz
-            q = delta / rs
+            q = delta - mo * rs
             if q > ovmax:
                 ovmax = q
             if record:
@@ -201,7 +223,8 @@ def pair_forces(ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax):
     record : bool
         Also store each pair's force (by i on j) in ``nl.pf``.
     ovmax : ndarray [N_CHUNKS]
-        Out: largest overlap / (r_i + r_j) of each chunk.
+        Out: largest excess overlap ``delta - max_overlap (r_i + r_j)`` of each chunk (> 0: the
+        guard stops the run; -inf without contacts).
     """
     dim = ps.x.shape[1]
     for c in prange(N_CHUNKS):

@@ -2,172 +2,272 @@
 
 This module owns the two half steps of the velocity-Verlet scheme (Allen & Tildesley,
 *Computer Simulation of Liquids*, 2nd ed., sec. 3.2.1; the form of LAMMPS ``fix nve/sphere``):
+kick ``v += dt/2 (F/m + g)``, ``w += dt/2 T/I``; drift ``x += dt v`` (free grains; glued grains take
+their wall's velocity and move with it); wrap (periodic, Lees–Edwards remap); accumulate the
+displacement since the last neighbour build. Velocity-dependent forces (damping) are evaluated
+with the half-step velocities, as in LAMMPS.
 
-``first_half``: ``v += dt/2 (F/m + g)``, ``w += dt/2 T/I``, ``x += dt v`` (free grains); glued grains
-take their wall's velocity and move with it; positions are wrapped (periodic, Lees–Edwards
-remap); the displacement since the last neighbour build is accumulated and checked.
+:func:`first_half` (kick + drift) starts a chunk; after each pair loop :func:`finish_step` merges
+the per-chunk force buffers in chunk order, adds the flat-wall contacts, stores ``F`` and ``T``,
+kicks, sums the contact force on every rigid wall, and -- unless it is the chunk's last step --
+already applies the next step's kick and drift to the free grains in the same parallel region
+(two parallel regions per step in all: this one and the pair loop); :func:`move_glued` then
+moves the wall grains once the servo walls have been updated. The two half kicks stay separate
+additions, so a trajectory does not depend on where chunks end.
 
-``second_half`` (after the pair loop): merges the per-chunk force buffers in chunk order, adds
-the flat-wall contacts, stores ``F`` and ``T``, ``v += dt/2 (F/m + g)``, ``w += dt/2 T/I``, and sums
-the contact force on every rigid wall. Velocity-dependent forces (damping) are evaluated with
-the half-step velocities, as in LAMMPS.
-
-Both run over ``N_CHUNKS`` fixed grain ranges (``prange``), so they are deterministic for any
-thread count. Guard flags per chunk: 1 a speed ``|v| dt`` above half the skin or a non-finite
-value (energy blow-up / NaN), 2 a grain outside the domain on a non-periodic axis.
+Everything runs over ``N_CHUNKS`` fixed grain ranges (``prange``), deterministic for any thread
+count. Guard flags: 1 a speed ``|v| dt`` above half the skin or a non-finite value (energy
+blow-up / NaN), 2 a grain outside the domain on a non-periodic axis.
 """
 import numpy as np
 from numba import prange
 
-from micromacro.dem.boundaries import flat_wall_force, outside, wrap
+from micromacro.dem.boundaries import flat_wall_force, outside, wgeom, wrap
+from micromacro.dem.contacts import as_tuples
 from micromacro.kernels import FASTMATH, N_CHUNKS, jit
 
 FLAG_BLOWUP = 1
 FLAG_OUTSIDE = 2
 
 
-@jit(fastmath=FASTMATH, parallel=True)
-def first_half(ps, box, ws, grav, dt, off, flags, dmax):
-    """Half kick + drift + wrap; ``flags``, ``dmax`` [N_CHUNKS] out (guard flag, max |disp|^2)."""
-    for c in prange(N_CHUNKS):
-        _first_half_chunk(c, ps, box, ws, grav, dt, off, flags, dmax)
-
-
 @jit(fastmath=FASTMATH)
-def _first_half_chunk(c, ps, box, ws, grav, dt, off, flags, dmax):
-    n, dim = ps.x.shape
+def _drift_range(ps, ws, grav, dt, w, lim2, i0, i1, glued):
+    """Kick + drift + wrap of grains i0..i1-1 (glued ones only if ``glued``). Returns (flag, max |disp|^2)."""
+    dim = ps.x.shape[1]
     dr = ps.om.shape[1]
     hdt = 0.5 * dt
-    vlim = 0.5 * box.geo[2] / dt
-    lim2 = vlim * vlim
-    if True:
-        i0 = (c * n) // N_CHUNKS
-        i1 = ((c + 1) * n) // N_CHUNKS
-        m = 0.0
-        bad = 0
-        for i in range(i0, i1):
-            g = ps.group[i]
-            s = 0.0
-            if g < 0:
-                im = ps.invm[i]
-                for d in range(dim):
-                    vd = ps.v[i, d] + hdt * (ps.f[i, d] * im + grav[d])
-                    ps.v[i, d] = vd
-                    ps.x[i, d] += dt * vd
-                    ps.disp[i, d] += dt * vd
-                    s += vd * vd
-                ii = ps.invI[i]
-                for d in range(dr):
-                    ps.om[i, d] += hdt * ps.tq[i, d] * ii
-            else:
-                for d in range(dim):
-                    vd = ws.vel[g, d]
-                    ps.v[i, d] = vd
-                    ps.x[i, d] += dt * vd
-                    ps.disp[i, d] += dt * vd
-                    s += vd * vd
-                for d in range(dr):
-                    ps.om[i, d] = 0.0
-            if not (s <= lim2):
-                bad = FLAG_BLOWUP
-            wrap(ps.x, ps.v, i, box, off, dim)
-            if bad == 0 and outside(ps.x, i, box, dim):
-                bad = FLAG_OUTSIDE
-            q = 0.0
+    m = 0.0
+    bad = 0
+    for i in range(i0, i1):
+        g = ps.group[i]
+        s = 0.0
+        if g < 0:
+            im = ps.invm[i]
             for d in range(dim):
-                q += ps.disp[i, d] * ps.disp[i, d]
-            if q > m:
-                m = q
+                vd = ps.v[i, d] + hdt * (ps.f[i, d] * im + grav[d])
+                ps.v[i, d] = vd
+                ps.x[i, d] += dt * vd
+                ps.disp[i, d] += dt * vd
+                s += vd * vd
+            ii = ps.invI[i]
+            for d in range(dr):
+                ps.om[i, d] += hdt * ps.tq[i, d] * ii
+        elif glued:
+            for d in range(dim):
+                vd = ws.vel[g, d]
+                ps.v[i, d] = vd
+                ps.x[i, d] += dt * vd
+                ps.disp[i, d] += dt * vd
+                s += vd * vd
+            for d in range(dr):
+                ps.om[i, d] = 0.0
+        else:
+            continue
+        if not (s <= lim2):
+            bad = FLAG_BLOWUP
+        x2 = ps.x[i, 2] if dim == 3 else 0.0
+        x0, x1, x2, vx = wrap(ps.x[i, 0], ps.x[i, 1], x2, ps.v[i, 0], w)
+        ps.x[i, 0] = x0
+        ps.x[i, 1] = x1
+        if dim == 3:
+            ps.x[i, 2] = x2
+        ps.v[i, 0] = vx
+        if bad == 0 and outside(x0, x1, x2, w, dim):
+            bad = FLAG_OUTSIDE
+        q = 0.0
+        for d in range(dim):
+            q += ps.disp[i, d] * ps.disp[i, d]
+        if q > m:
+            m = q
+    return bad, m
+
+
+@jit(fastmath=FASTMATH, parallel=True)
+def first_half(ps, box, ws, grav, dt, off, flags, dmax):
+    """Kick + drift + wrap of all grains; ``flags``, ``dmax`` [N_CHUNKS] out (guard flag, max |disp|^2)."""
+    n = ps.x.shape[0]
+    vlim = 0.5 * box.geo[2] / dt
+    w = wgeom(box, off)
+    for c in prange(N_CHUNKS):
+        bad, m = _drift_range(ps, ws, grav, dt, w, vlim * vlim, (c * n) // N_CHUNKS, ((c + 1) * n) // N_CHUNKS, True)
         flags[c] = bad
         dmax[c] = m
 
 
+@jit(fastmath=FASTMATH)
+def move_glued(ps, ws, box, dt, off, flags, dmax):
+    """Drift of the wall grains ``ws.members`` with their wall's velocity (serial; after the servo kick).
+
+    Folds its guard flag and max |disp|^2 into ``flags[0]``, ``dmax[0]``.
+    """
+    dim = ps.x.shape[1]
+    dr = ps.om.shape[1]
+    w = wgeom(box, off)
+    for k in range(ws.members.shape[0]):
+        i = ws.members[k]
+        g = ps.group[i]
+        q = 0.0
+        for d in range(dim):
+            vd = ws.vel[g, d]
+            ps.v[i, d] = vd
+            ps.x[i, d] += dt * vd
+            ps.disp[i, d] += dt * vd
+            q += ps.disp[i, d] * ps.disp[i, d]
+        for d in range(dr):
+            ps.om[i, d] = 0.0
+        x2 = ps.x[i, 2] if dim == 3 else 0.0
+        x0, x1, x2, vx = wrap(ps.x[i, 0], ps.x[i, 1], x2, ps.v[i, 0], w)
+        ps.x[i, 0] = x0
+        ps.x[i, 1] = x1
+        if dim == 3:
+            ps.x[i, 2] = x2
+        ps.v[i, 0] = vx
+        if flags[0] == 0 and outside(x0, x1, x2, w, dim):
+            flags[0] = FLAG_OUTSIDE
+        if q > dmax[0]:
+            dmax[0] = q
+
+
+@jit()
+def glued_members(ps, ws):
+    """Refill ``ws.members`` with the internal indices of the glued grains (after a sort)."""
+    k = 0
+    for i in range(ps.group.shape[0]):
+        if ps.group[i] >= 0:
+            ws.members[k] = i
+            k += 1
+
+
 @jit(fastmath=FASTMATH, parallel=True)
-def second_half(ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, record, ovf):
-    """Merge forces, add flat walls, half kick; per-chunk wall partial sums; ``ovf`` out."""
+def finish_step(ps, fl, ws, box, grav, dt, fbuf, tbuf, model, par, record, ovf, advance, off, flags, dmax):
+    """Merge forces, add flat walls, second half kick; then, if ``advance``, kick + drift of the free grains.
+
+    ``ovf`` [N_CHUNKS] out: largest excess overlap ``delta - max_overlap 2 r`` of flat-wall
+    contacts; ``flags``, ``dmax`` as :func:`first_half` (free grains only); ``off`` is the
+    Lees–Edwards shift at the time reached by the drift. With ``dt = 0`` nothing moves (forces
+    only).
+    """
+    n = ps.x.shape[0]
+    vlim = 0.5 * box.geo[2] / dt if dt > 0 else np.inf
+    w = wgeom(box, off)
     for c in prange(N_CHUNKS):
-        _second_half_chunk(c, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, record, ovf)
+        i0 = (c * n) // N_CHUNKS
+        i1 = ((c + 1) * n) // N_CHUNKS
+        ovf[c] = _finish_range(c, i0, i1, ps, fl, ws, grav, 0.5 * dt, fbuf, tbuf, model, par, dt, record, box.geo[3])
+        if advance:
+            bad, m = _drift_range(ps, ws, grav, dt, w, vlim * vlim, i0, i1, False)
+            flags[c] = bad
+            dmax[c] = m
+        else:
+            flags[c] = 0
+            dmax[c] = 0.0
 
 
 @jit(fastmath=FASTMATH)
-def _second_half_chunk(c, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, record, ovf):
+def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, record, mo):
     n, dim = ps.x.shape
     dr = ps.om.shape[1]
     nf = fl.axis.shape[0]
     nw = ws.vel.shape[0]
-    if True:
-        i0 = (c * n) // N_CHUNKS
-        i1 = ((c + 1) * n) // N_CHUNKS
-        ovm = 0.0
-        for k in range(nw):
-            for d in range(dim):
-                ws.part[c, k, d] = 0.0
-        for k in range(nf):
-            for d in range(dim):
-                fl.part[c, k, d] = 0.0
-        for i in range(i0, i1):
-            f0 = 0.0
-            f1 = 0.0
-            f2 = 0.0
-            t0 = 0.0
-            t1 = 0.0
-            t2 = 0.0
-            for cc in range(N_CHUNKS):
-                f0 += fbuf[cc, i, 0]
-                f1 += fbuf[cc, i, 1]
-                fbuf[cc, i, 0] = 0.0
-                fbuf[cc, i, 1] = 0.0
-                if dim == 3:
-                    f2 += fbuf[cc, i, 2]
-                    fbuf[cc, i, 2] = 0.0
-                if dr >= 1:
-                    t0 += tbuf[cc, i, 0]
-                    tbuf[cc, i, 0] = 0.0
-                if dr == 3:
-                    t1 += tbuf[cc, i, 1]
-                    t2 += tbuf[cc, i, 2]
-                    tbuf[cc, i, 1] = 0.0
-                    tbuf[cc, i, 2] = 0.0
-            for k in range(nf):
-                a0, a1, a2, b0, b1, b2, q = flat_wall_force(ps, fl, k, i, model, par, dt, record, dim)
-                if q > 0.0:
-                    f0 += a0
-                    f1 += a1
-                    f2 += a2
-                    t0 += b0
-                    t1 += b1
-                    t2 += b2
-                    fl.part[c, k, 0] -= a0
-                    fl.part[c, k, 1] -= a1
-                    if dim == 3:
-                        fl.part[c, k, 2] -= a2
-                    if q > ovm:
-                        ovm = q
-            ps.f[i, 0] = f0
-            ps.f[i, 1] = f1
+    hd = fl.hist.shape[2]
+    rot = dr > 0
+    ids, pr = as_tuples(model, par)
+    ovm = -np.inf
+    for k in range(nw):
+        for d in range(dim):
+            ws.part[c, k, d] = 0.0
+    for k in range(nf):
+        for d in range(dim):
+            fl.part[c, k, d] = 0.0
+    for i in range(i0, i1):
+        f0 = 0.0
+        f1 = 0.0
+        f2 = 0.0
+        t0 = 0.0
+        t1 = 0.0
+        t2 = 0.0
+        for cc in range(N_CHUNKS):
+            f0 += fbuf[cc, i, 0]
+            f1 += fbuf[cc, i, 1]
+            fbuf[cc, i, 0] = 0.0
+            fbuf[cc, i, 1] = 0.0
             if dim == 3:
-                ps.f[i, 2] = f2
+                f2 += fbuf[cc, i, 2]
+                fbuf[cc, i, 2] = 0.0
             if dr >= 1:
-                ps.tq[i, 0] = t0
+                t0 += tbuf[cc, i, 0]
+                tbuf[cc, i, 0] = 0.0
             if dr == 3:
-                ps.tq[i, 1] = t1
-                ps.tq[i, 2] = t2
-            g = ps.group[i]
-            if g < 0:
-                im = ps.invm[i]
-                ps.v[i, 0] += hdt * (f0 * im + grav[0])
-                ps.v[i, 1] += hdt * (f1 * im + grav[1])
+                t1 += tbuf[cc, i, 1]
+                t2 += tbuf[cc, i, 2]
+                tbuf[cc, i, 1] = 0.0
+                tbuf[cc, i, 2] = 0.0
+        for k in range(nf):
+            a = fl.axis[k]
+            h = (ps.x[i, a] - fl.pos[k]) * fl.side[k]
+            r = ps.radius[i]
+            if h >= r:
+                for d in range(hd):
+                    fl.hist[k, i, d] = 0.0
+                if record:
+                    for d in range(dim):
+                        fl.pf[k, i, d] = 0.0
+                continue
+            h0 = fl.hist[k, i, 0] if hd > 0 else 0.0
+            h1 = fl.hist[k, i, 1] if hd == 3 else 0.0
+            h2 = fl.hist[k, i, 2] if hd == 3 else 0.0
+            a0, a1, a2, b0, b1, b2, h0, h1, h2 = flat_wall_force(
+                a, fl.side[k], h, r, ps.mass[i], ps.v[i, 0], ps.v[i, 1], ps.v[i, 2] if dim == 3 else 0.0,
+                ps.om[i, 0] if rot else 0.0, ps.om[i, 1] if dr == 3 else 0.0, ps.om[i, 2] if dr == 3 else 0.0,
+                h0, h1, h2, ids, pr, dt, dim)
+            if hd > 0:
+                fl.hist[k, i, 0] = h0
+            if hd == 3:
+                fl.hist[k, i, 1] = h1
+                fl.hist[k, i, 2] = h2
+            if record:
+                fl.pf[k, i, 0] = -a0
+                fl.pf[k, i, 1] = -a1
                 if dim == 3:
-                    ps.v[i, 2] += hdt * (f2 * im + grav[2])
-                if dr >= 1:
-                    ii = ps.invI[i]
-                    ps.om[i, 0] += hdt * t0 * ii
-                    if dr == 3:
-                        ps.om[i, 1] += hdt * t1 * ii
-                        ps.om[i, 2] += hdt * t2 * ii
-            else:
-                ws.part[c, g, 0] += f0
-                ws.part[c, g, 1] += f1
-                if dim == 3:
-                    ws.part[c, g, 2] += f2
-        ovf[c] = ovm
+                    fl.pf[k, i, 2] = -a2
+            f0 += a0
+            f1 += a1
+            f2 += a2
+            t0 += b0
+            t1 += b1
+            t2 += b2
+            fl.part[c, k, 0] -= a0
+            fl.part[c, k, 1] -= a1
+            if dim == 3:
+                fl.part[c, k, 2] -= a2
+            q = (r - h) - mo * 2.0 * r
+            if q > ovm:
+                ovm = q
+        ps.f[i, 0] = f0
+        ps.f[i, 1] = f1
+        if dim == 3:
+            ps.f[i, 2] = f2
+        if dr >= 1:
+            ps.tq[i, 0] = t0
+        if dr == 3:
+            ps.tq[i, 1] = t1
+            ps.tq[i, 2] = t2
+        g = ps.group[i]
+        if g < 0:
+            im = ps.invm[i]
+            ps.v[i, 0] += hdt * (f0 * im + grav[0])
+            ps.v[i, 1] += hdt * (f1 * im + grav[1])
+            if dim == 3:
+                ps.v[i, 2] += hdt * (f2 * im + grav[2])
+            if dr >= 1:
+                ii = ps.invI[i]
+                ps.om[i, 0] += hdt * t0 * ii
+                if dr == 3:
+                    ps.om[i, 1] += hdt * t1 * ii
+                    ps.om[i, 2] += hdt * t2 * ii
+        else:
+            ws.part[c, g, 0] += f0
+            ws.part[c, g, 1] += f1
+            if dim == 3:
+                ws.part[c, g, 2] += f2
+    return ovm

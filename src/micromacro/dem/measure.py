@@ -15,7 +15,7 @@ velocity when there is no Lees–Edwards shear).
 """
 import numpy as np
 
-from micromacro.dem.boundaries import image
+from micromacro.dem.boundaries import geom, image
 from micromacro.dem.contacts import P_KN, P_KT
 from micromacro.kernels import jit
 
@@ -28,6 +28,7 @@ N_MEAS = 8
 def measure_kernel(ps, nl, box, fl, par, off, out, sig):
     """Fill ``out`` float64[N_MEAS] (indices ``M_*``) and ``sig`` [dim, dim] (stress * V, unnormalised)."""
     n, dim = ps.x.shape
+    g = geom(box, off)
     dr = ps.om.shape[1]
     hd = nl.hist.shape[1]
     out[:] = 0.0
@@ -61,7 +62,7 @@ def measure_kernel(ps, nl, box, fl, par, off, out, sig):
         for p in range(nl.start[i], nl.start[i + 1]):
             j = nl.j[p]
             dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
-            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, box, off)
+            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, g)
             rs = ps.radius[i] + ps.radius[j]
             r2 = dx * dx + dy * dy + dz * dz
             if r2 >= rs * rs:
@@ -99,12 +100,13 @@ def measure_kernel(ps, nl, box, fl, par, off, out, sig):
 @jit()
 def count_contacts(ps, nl, box, off):
     n, dim = ps.x.shape
+    g = geom(box, off)
     c = 0
     for i in range(n):
         for p in range(nl.start[i], nl.start[i + 1]):
             j = nl.j[p]
             dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
-            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, box, off)
+            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, g)
             rs = ps.radius[i] + ps.radius[j]
             if dx * dx + dy * dy + dz * dz < rs * rs:
                 c += 1
@@ -115,12 +117,13 @@ def count_contacts(ps, nl, box, off):
 def collect_contacts(ps, nl, box, off, ci, cj, branch, force, overlap):
     """Touching pairs (internal indices), branch ``x_j - x_i``, recorded force by i on j, overlap."""
     n, dim = ps.x.shape
+    g = geom(box, off)
     c = 0
     for i in range(n):
         for p in range(nl.start[i], nl.start[i + 1]):
             j = nl.j[p]
             dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
-            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, box, off)
+            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, g)
             rs = ps.radius[i] + ps.radius[j]
             r2 = dx * dx + dy * dy + dz * dz
             if r2 >= rs * rs:

@@ -8,7 +8,7 @@ excluded) is written in CSR form (``start`` [n+1], ``j`` [cap]). Capacity is all
 the compiled build reports the number of pairs it needed and the caller regrows and calls
 :func:`build_list` again (the history waits in the carry buffers meanwhile).
 
-Rebuild criterion (:func:`need_rebuild`): ``2 max_i |disp_i| + |Delta offset| > skin``, where
+Rebuild criterion (checked in :mod:`micromacro.dem.engine`): ``2 max_i |disp_i| + |Delta offset| > skin``, where
 ``disp_i`` is the displacement since the last build and ``Delta offset`` the change of the
 Lees–Edwards shift since then (the images across the sheared boundary move by it; the same
 correction as LAMMPS's box-change check). Cells have size >= ``2 r_max + skin``; an axis with
@@ -19,7 +19,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from micromacro.dem.boundaries import image
+from micromacro.dem.boundaries import geom, image
 from micromacro.kernels import N_CHUNKS, jit
 
 #: Neighbour-list arrays. ``start`` int64[n+1], ``j`` int32[cap], ``hist`` [cap, hd] tangential
@@ -77,30 +77,13 @@ def regrow(nl, cap):
 
 
 @jit(inline="always")
-def cell_index(x, i, lo, cs, nc, dim):
-    c = 0
-    for d in range(dim - 1, -1, -1):
-        k = int(np.floor((x[i, d] - lo[d]) / cs[d]))
-        if k < 0:
-            k = 0
-        elif k >= nc[d]:
-            k = nc[d] - 1
-        c = c * nc[d] + k
-    return c
-
-
-@jit()
-def need_rebuild(ps, nl, box, t):
-    """True when ``2 max|disp| + |Delta LE shift| > skin``."""
-    n, dim = ps.disp.shape
-    m = 0.0
-    for i in range(n):
-        s = 0.0
-        for d in range(dim):
-            s += ps.disp[i, d] * ps.disp[i, d]
-        if s > m:
-            m = s
-    return 2.0 * np.sqrt(m) + abs(box.geo[1] * t - nl.finfo[0]) > box.geo[2]
+def _cell1(u, lo, cs, nc):
+    k = int(np.floor((u - lo) / cs))
+    if k < 0:
+        k = 0
+    elif k >= nc:
+        k = nc - 1
+    return k
 
 
 @jit()
@@ -146,8 +129,13 @@ def sort_and_extract(ps, nl, fl, box, t):
     ncell = nl.cell_start.shape[0] - 1
     cnt = nl.cell_start
     cnt[:] = 0
+    lo0, lo1, lo2 = box.lo[0], box.lo[1], box.lo[2]
+    cs0, cs1, cs2 = nl.cs[0], nl.cs[1], nl.cs[2]
+    nc0, nc1, nc2 = nl.nc[0], nl.nc[1], nl.nc[2]
     for i in range(n):
-        c = cell_index(ps.x, i, box.lo, nl.cs, nl.nc, dim)
+        c = _cell1(ps.x[i, 0], lo0, cs0, nc0) + nc0 * _cell1(ps.x[i, 1], lo1, cs1, nc1)
+        if dim == 3:
+            c += nc0 * nc1 * _cell1(ps.x[i, 2], lo2, cs2, nc2)
         nl.cell_of[i] = c
         cnt[c + 1] += 1
     for c in range(ncell):
@@ -243,6 +231,7 @@ def build_list(ps, nl, box, off):
     skin = box.geo[2]
     nc0, nc1, nc2 = nl.nc[0], nl.nc[1], nl.nc[2]
     le = box.geo[1] != 0.0
+    g = geom(box, off)
     cnt = 0
     for i in range(n):
         nl.start[i] = cnt
@@ -291,7 +280,7 @@ def build_list(ps, nl, box, off):
                         ddx = ps.x[j, 0] - ps.x[i, 0]
                         ddy = ps.x[j, 1] - ps.x[i, 1]
                         ddz = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
-                        ddx, ddy, ddz, s = image(ddx, ddy, ddz, box, off)
+                        ddx, ddy, ddz, s = image(ddx, ddy, ddz, g)
                         rc = ri + ps.radius[j] + skin
                         if ddx * ddx + ddy * ddy + ddz * ddz < rc * rc:
                             if cnt < cap:

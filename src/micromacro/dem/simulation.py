@@ -127,7 +127,7 @@ class Simulation:
         ps, ws = self._ps, self._ws
         for k in range(ws.vel.shape[0]):
             ps.v[ps.group == k] = ws.vel[k]
-        need = rebuild(ps, self._boxp, self._nl, self._fl, 0.0)
+        need = rebuild(ps, self._boxp, self._nl, self._fl, self._ws, 0.0)
         while need > self._nl.j.shape[0]:
             self._grow(need)
             need = build_list(ps, self._nl, self._boxp, offset_at(self._boxp, 0.0))
