@@ -25,7 +25,7 @@ plane_shear:              # scene S1 at a toy size
     steady_from: 0.5      # second half of each run
     blocks: 2             # two blocks: the smallest error estimate
   width: 12               # L/d
-  height: 8               # H/d
+  height: 10              # H/d
   solid_fraction: 0.84    # N = phi L H / <pi r^2>
   pressure: 50.0          # P (Pa)
   packing_time: 0.3       # longest time of each packing phase (s)

@@ -21,22 +21,21 @@ V_s/H_paper and hence the same nominal inertial number
 I = (V_s/H_paper) d / sqrt(P/ρ). Velocities in the config are therefore the
 paper's V_s; :meth:`PlaneShear.plate_velocity` converts them.
 
-Packing protocol: grains on a loose jittered square lattice above the bottom
-plate, the top plate placed above them; frictionless compression by the servo
-plate at P (friction off so that the packing reaches the dense random state of
-the paper's φ ≈ 0.84 rather than a looser frictional one), run until the
-kinetic energy per grain falls below ``relax_energy`` · P d², then friction
-switched on and relaxed again. The packing is one cached artifact reused by
-every shear velocity.
+Packing protocol (:mod:`micromacro.packing`): grains on a loose jittered
+triangular lattice between the two bonded rows, compressed frictionless by the
+top plate to P (friction off so that the packing reaches the dense random state
+of the paper's φ ≈ 0.84 rather than a looser frictional one), settled under the
+critically damped servo, then relaxed with friction μ_c until the kinetic energy
+per grain falls below ``relax_energy`` · P d². The packing is one cached
+artifact reused by every shear velocity.
 """
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..dem import Box, ContactModel, Particles, RigidWall, Simulation
-from ..io.snapshot import Snapshot
-
-BOTTOM, TOP = 0, 1  # wall groups of the plates
+from .. import packing
+from ..dem import ContactModel
+from ..packing import BOTTOM, TOP
 PAPER_HEIGHT = 96.0  # H/d of seed 002's cell, the reference of the velocity scaling
 
 
@@ -101,148 +100,49 @@ class PlaneShear:
         return int(round(self.width / self.d))
 
 
-def _plates(scene, y_bottom, y_top):
-    """Centres of the two rows of plate disks (touching, spacing d)."""
-    n = scene.plate_count()
-    xs = (np.arange(n) + 0.5) * scene.d
-    bottom = np.column_stack([xs, np.full(n, y_bottom)])
-    top = np.column_stack([xs, np.full(n, y_top)])
-    return bottom, top
+def size_law(scene):
+    """Diameters uniform in d(1 ± p) (seed 002 §2.1)."""
+    return packing.SizeLaw.polydisperse(scene.d, scene.polydispersity)
 
 
-def loose_packing(scene, rng):
-    """Grains on a jittered triangular lattice above the bottom plate, plates on both sides.
+def sim_options(scene):
+    """Time step, skin and guard of every S1 simulation."""
+    return dict(n_c=scene.n_c, skin=scene.skin, max_overlap=scene.max_overlap)
 
-    Returns positions [n, 2] (grains first, then bottom plate, then top plate),
-    diameters [n], groups [n] (-1 grain, 0 bottom, 1 top) and the box bounds.
-    Lattice spacing a ≥ d(1 + p)·1.02 (φ ≈ 0.6), and each grain is displaced in a
-    random direction by at most 0.9 of its free room (a − d_i)/2, so that no two
-    grains and no grain and plate disk overlap.
-    The top plate starts just clear of the highest grain.
+
+def make_packing(scene, rng, max_time, progress=lambda sim: None):
+    """Generate the dense S1 packing (module docstring) and return (simulation, statistics).
+
+    Loose lattice between two bonded rows (:func:`micromacro.packing.loose_cell`), then the
+    compression protocol of :func:`micromacro.packing.compress` at P, friction μ_c on at the end.
     """
-    n = scene.n_grains()
-    d, p, width = scene.d, scene.polydispersity, scene.plate_count() * scene.d
-    diam = rng.uniform(d * (1 - p), d * (1 + p), n)
-    per_row = int(width // (d * (1 + p) * 1.02))
-    a = width / per_row
-    ix, iy = np.arange(n) % per_row, np.arange(n) // per_row
-    room = (a - diam)[:, None] / 2
-    centres = np.column_stack([(ix + 0.5 + 0.5 * (iy % 2)) * a, d + a / 2 + iy * a * np.sqrt(3) / 2])
-    angle = rng.uniform(0, 2 * np.pi, n)
-    shift = 0.9 * room * rng.uniform(0, 1, n)[:, None]
-    grains = centres + shift * np.column_stack([np.cos(angle), np.sin(angle)])
-    grains[:, 0] %= width
-    y_top = np.max(grains[:, 1] + diam / 2) + d / 2 + 0.01 * d
-    bottom, top = _plates(scene, d / 2, y_top)
-    x = np.vstack([grains, bottom, top])
-    diameters = np.concatenate([diam, np.full(len(bottom) + len(top), d)])
-    group = np.concatenate([np.full(n, -1), np.full(len(bottom), BOTTOM), np.full(len(top), TOP)]).astype(np.int32)
-    box_lo = np.array([0.0, -d])
-    box_hi = np.array([width, 2 * y_top])
-    return x, diameters, group, box_lo, box_hi
-
-
-def servo_damping(scene):
-    """Critical damping 2 sqrt(k_eff M) of the top plate on the packing, used while packing only.
-
-    k_eff = k_n L/H is the stiffness of L/d columns of H/d contacts in series,
-    M the plate's mass; shear runs use no servo damping (constant load, as in the paper).
-    """
-    mass = scene.plate_count() * scene.density * np.pi * scene.d**2 / 4
-    return 2 * np.sqrt(scene.kn * scene.width / scene.height * mass)
-
-
-def _simulation(scene, snap, mu, top_velocity, servo=True, damping=0.0):
-    """Simulation of the plates and grains of ``snap`` (positions, velocities, spins, radii, groups, box).
-
-    The top plate moves at ``top_velocity`` (vx, vy); with ``servo`` its height is
-    instead force-controlled under the load P·L (vy the initial value).
-    """
-    particles = Particles.create(snap.x, snap.radius, scene.density, rotation=True, group=snap.group,
-                                 v=snap.v, omega=snap.omega)
-    box = Box(snap.box_lo, snap.box_hi, periodic=(True, False))
-    load = scene.pressure * scene.plate_count() * scene.d
-    top = (RigidWall(group=TOP, velocity=tuple(top_velocity), servo_axis=1, servo_force=-load, servo_damping=damping)
-           if servo else RigidWall(group=TOP, velocity=tuple(top_velocity)))
-    walls = (RigidWall(group=BOTTOM, velocity=(0.0, 0.0)), top)
-    return Simulation(particles, box, scene.contact_model(mu), walls=walls, n_c=scene.n_c,
-                      skin=scene.skin, max_overlap=scene.max_overlap)
-
-
-def _relax(sim, scene, n_grains, max_time, progress, every, threshold):
-    """Run until E_kin per grain < ``threshold`` · P d² (checked every ``every`` steps) or ``max_time``."""
-    t_end = sim.t + max_time
-    while sim.t < t_end:
-        sim.run(every)
-        m = sim.measure()
-        progress(sim)
-        energy = (m["kinetic_energy"] + m["rotational_energy"]) / n_grains
-        if energy < threshold * scene.pressure * scene.d**2 and m["n_contacts"] > 0:
-            return True
-    return False
-
-
-def make_packing(scene, rng, max_time, progress=lambda sim: None, every=1000, compression_speed=0.2):
-    """Generate the dense packing of S1 (module docstring) and return (simulation, statistics).
-
-    Three phases, each stopped at ``max_time`` if not done (reported in the statistics):
-    (1) frictionless, the top plate is driven down at ``compression_speed`` ·
-    sqrt(P/ρ) (a quasistatic compression rate, no impact) until its contact force
-    reaches P·L; (2) frictionless, the plate's height under the servo at P,
-    critically damped (:func:`servo_damping`), until E_kin/N < 10⁻⁴ P d²
-    (frictionless packings keep rattling; this only settles the compression);
-    (3) friction μ_c on, until E_kin/N < ``relax_energy`` · P d².
-    """
-    x, diameters, group, box_lo, box_hi = loose_packing(scene, rng)
-    n = int(np.sum(group < 0))
-    start = Snapshot(t=0.0, x=x, v=np.zeros_like(x), omega=np.zeros((len(x), 1)), radius=diameters / 2,
-                     mass=None, group=group, contacts=None, box_lo=box_lo, box_hi=box_hi,
-                     periodic=np.array([True, False]))
-    load = scene.pressure * scene.plate_count() * scene.d
-    speed = compression_speed * np.sqrt(scene.pressure / scene.density)
-    sim = _simulation(scene, start, 0.0, (0.0, -speed), servo=False)
-    compressed = False
-    while sim.t < max_time and not compressed:
-        sim.run(every)
-        progress(sim)
-        compressed = sim.measure()["wall_force"][TOP][1] >= load
-    steps = sim.step
-    damping = servo_damping(scene)
-    sim = _simulation(scene, sim.snapshot(), 0.0, (0.0, 0.0), damping=damping)
-    relaxed_frictionless = _relax(sim, scene, n, max_time, progress, every, 1e-4)
-    steps += sim.step
-    sim = _simulation(scene, sim.snapshot(), scene.mu, (0.0, 0.0), damping=damping)
-    relaxed = _relax(sim, scene, n, max_time, progress, every, scene.relax_energy)
-    stats = dict(packing_summary(sim.snapshot(), scene), compressed=compressed,
-                 relaxed_frictionless=relaxed_frictionless, relaxed=relaxed, steps=steps + sim.step, n_grains=n)
-    return sim, stats
+    wall = packing.BondedRow(scene.d)
+    state = packing.loose_cell(rng, size_law(scene).draw(rng, scene.n_grains()), scene.plate_count() * scene.d,
+                               bottom=wall, top=wall, rotation=True)
+    protocol = packing.Compression(pressure=scene.pressure, max_time=max_time, relax_energy=scene.relax_energy)
+    sim, stats = packing.compress(state, scene.density, scene.contact_model(scene.mu), protocol, progress,
+                                  **sim_options(scene))
+    return sim, dict(packing_summary(sim.snapshot(), scene), **stats)
 
 
 def plate_gap(snapshot):
     """Height H between the plates' centre lines (m)."""
-    y = snapshot.x[:, 1]
-    return y[snapshot.group == TOP].mean() - y[snapshot.group == BOTTOM].mean()
+    return packing.wall_gap(snapshot)
 
 
 def packing_summary(snapshot, scene):
-    """Gap and solid fraction of the grains between the plates' centre lines.
-
-    φ = Σ π r_i² / (L H − A_plates) over free grains, with A_plates = L π d/4 the
-    area of the plate disks' halves that reach into the gap (one disk area per
-    column), i.e. the fraction of the free area between the plates.
-    """
-    free = snapshot.group < 0
+    """Gap H (m, and in d) and solid fraction φ of the free area between the plates' centre
+    lines (:func:`micromacro.packing.solid_fraction`)."""
     gap = plate_gap(snapshot)
-    area = np.sum(np.pi * snapshot.radius[free] ** 2)
-    width = snapshot.box_hi[0] - snapshot.box_lo[0]
-    return {"height": gap, "height_d": gap / scene.d,
-            "solid_fraction": area / (width * (gap - np.pi * scene.d / 4))}
+    return {"height": gap, "height_d": gap / scene.d, "solid_fraction": packing.solid_fraction(snapshot)}
 
 
-def shear_simulation(scene, packing, paper_velocity):
-    """The shear run: the packing at rest, the top plate sliding at the scaled velocity under the servo."""
-    at_rest = Snapshot(**{**packing.__dict__, "v": np.zeros_like(packing.v), "omega": np.zeros_like(packing.omega)})
-    return _simulation(scene, at_rest, scene.mu, (scene.plate_velocity(paper_velocity), 0.0))
+def shear_simulation(scene, state, paper_velocity):
+    """The shear run: the packing at rest, the top plate sliding at the scaled velocity under
+    the servo load P·L without damping (constant load, as in the paper)."""
+    return packing.cell_simulation(packing.at_rest(state), scene.density, scene.contact_model(scene.mu),
+                                   (scene.plate_velocity(paper_velocity), 0.0),
+                                   load=scene.pressure * scene.plate_count() * scene.d, **sim_options(scene))
 
 
 def series_sample(sim, scene, plate_velocity):

@@ -1,0 +1,127 @@
+"""The plane-shear cell: grains between a bottom and a top wall, periodic in x, and its simulation.
+
+Wall groups: grains glued to the bottom wall have ``group == BOTTOM`` (fixed), those of the
+top wall ``group == TOP`` (velocity-driven, or servo-controlled in y under the load P·L);
+free grains ``-1``. :func:`loose_cell` assembles the initial state and
+:func:`cell_simulation` turns any state of the cell into a :class:`micromacro.dem.Simulation`
+(used by the compression protocol and by the scenes' shear runs alike).
+"""
+import numpy as np
+
+from ..dem import Box, Particles, RigidWall, Simulation
+from ..io.snapshot import Snapshot
+from .lattice import lattice_fill
+
+BOTTOM, TOP = 0, 1  # wall groups
+
+
+def loose_cell(rng, diameters, width, bottom, top, rotation=True, gap=0.01):
+    """Grains on the loose lattice between two walls: the starting state of a compression.
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+    diameters : ndarray [n]
+        Diameters of the free grains (m).
+    width : float
+        Periodic width L (m).
+    bottom, top : BondedRow or GluedLayer
+        Wall kinds (:mod:`micromacro.packing.walls`).
+    rotation : bool
+        Give the state a rotational degree of freedom (``omega`` [n, 1]) or none ([n, 0]).
+    gap : float
+        Clearance between the layers, in units of the largest grain diameter.
+
+    Returns
+    -------
+    Snapshot
+        At rest, without contacts: free grains first, then the bottom then the top wall's
+        grains; box y from ``-max D`` below the bottom wall to twice the top wall's height
+        (room for dilation; y is not periodic).
+    """
+    clearance = gap * np.max(diameters)
+    xb, db, y = bottom.build(rng, width, 0.0)
+    xg, y = lattice_fill(rng, diameters, width, y + clearance)
+    xt, dt, y_top = top.build(rng, width, y + clearance)
+    x = np.vstack([xg, xb, xt])
+    diam = np.concatenate([diameters, db, dt])
+    group = np.concatenate([np.full(len(xg), -1), np.full(len(xb), BOTTOM), np.full(len(xt), TOP)]).astype(np.int32)
+    n = len(x)
+    return Snapshot(t=0.0, x=x, v=np.zeros_like(x), omega=np.zeros((n, 1 if rotation else 0)), radius=diam / 2,
+                    mass=None, group=group, contacts=None, box_lo=np.array([0.0, -np.max(diam)]),
+                    box_hi=np.array([width, 2 * y_top]), periodic=np.array([True, False]))
+
+
+def cell_simulation(state, density, model, top_velocity, load=None, damping=0.0, **options):
+    """A simulation of the cell in ``state``: bottom wall fixed, top wall moving.
+
+    Parameters
+    ----------
+    state : Snapshot
+        Positions, velocities, spins (their shape sets rotation on/off), radii, groups, box.
+    density : float
+        ρ (kg/m³; 2D mass per unit thickness ρπr²).
+    model : micromacro.dem.ContactModel
+    top_velocity : (float, float)
+        Top wall velocity (m/s); with ``load`` its y component is the initial value only.
+    load : float, optional
+        Force per unit thickness (N/m) pressing the top wall down (P·L): its height is then
+        servo-controlled, M ÿ = F_y − load − c ẏ (:class:`micromacro.dem.RigidWall`).
+    damping : float
+        Servo damping c (N s/m², per unit thickness); see :func:`servo_damping`.
+    **options
+        ``n_c``, ``skin``, ``max_overlap`` of :class:`micromacro.dem.Simulation`.
+    """
+    particles = Particles.create(state.x, state.radius, density, rotation=state.omega.shape[1] > 0,
+                                 group=state.group, v=state.v, omega=state.omega)
+    box = Box(state.box_lo, state.box_hi, periodic=(True, False))
+    servo = {} if load is None else dict(servo_axis=1, servo_force=-load, servo_damping=damping)
+    walls = (RigidWall(group=BOTTOM, velocity=(0.0, 0.0)), RigidWall(group=TOP, velocity=tuple(top_velocity), **servo))
+    return Simulation(particles, box, model, walls=walls, **options)
+
+
+def width_of(state):
+    """Periodic width L (m)."""
+    return float(state.box_hi[0] - state.box_lo[0])
+
+
+def wall_gap(state):
+    """Distance between the mean heights of the two walls' grains (m)."""
+    y = state.x[:, 1]
+    return float(y[state.group == TOP].mean() - y[state.group == BOTTOM].mean())
+
+
+def servo_damping(state, density, kn):
+    """Critical damping c = 2 sqrt(k_eff M) of the top wall resting on the packing (N s/m²).
+
+    k_eff = k_n L/H is the stiffness of L/⟨D⟩ columns of H/⟨D⟩ contacts in series
+    (H = :func:`wall_gap`), M the mass of the top wall's grains.
+    """
+    top = state.group == TOP
+    mass = np.sum(density * np.pi * state.radius[top] ** 2)
+    return 2 * np.sqrt(kn * width_of(state) / wall_gap(state) * mass)
+
+
+def at_rest(state):
+    """``state`` with every velocity and spin set to zero."""
+    return Snapshot(**{**state.__dict__, "v": np.zeros_like(state.v), "omega": np.zeros_like(state.omega)})
+
+
+def _area_below(y_centre, radius, h):
+    """Area (m²) of the disks' parts below the line y = h."""
+    u = np.clip((h - y_centre) / radius, -1.0, 1.0)
+    return radius**2 * (u * np.sqrt(1 - u**2) + np.arcsin(u) + np.pi / 2)
+
+
+def solid_fraction(state):
+    """Solid fraction of the free grains between the walls' mean heights.
+
+    φ = Σ_free π r_i² / (L H − A_walls), with H = :func:`wall_gap` and A_walls the area of
+    the wall grains' parts that reach between the two mean heights (for bonded rows of
+    diameter d: L π d/4, one disk per column), i.e. the fraction of the free area.
+    """
+    y, r = state.x[:, 1], state.radius
+    lo, hi = y[state.group == BOTTOM].mean(), y[state.group == TOP].mean()
+    inside = _area_below(y, r, hi) - _area_below(y, r, lo)
+    free = state.group < 0
+    return float(inside[free].sum() / (width_of(state) * (hi - lo) - inside[~free].sum()))
