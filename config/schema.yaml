@@ -82,3 +82,76 @@ properties:
       duration: {type: number, exclusiveMinimum: 0, default: 2.0, description: "simulated shear time per run (s)"}
       series_every: {type: integer, minimum: 1, default: 200, description: "steps between cheap series samples"}
       snapshot_every: {type: integer, minimum: 1, default: 2000, description: "steps between snapshots with contacts"}
+  inertial_shear:
+    type: object
+    additionalProperties: false
+    description: Scene S2, inertial plane shear of frictionless polydisperse disks between glued-grain walls (seed 004).
+    default: {}
+    properties:
+      enabled: {type: boolean, default: true, description: "build this scene's figures and tables in rule all"}
+      grains:
+        type: object
+        additionalProperties: false
+        description: "Grain population: equal area in every diameter class on [D_min, r D_min] (n(D) ~ D^-2)."
+        default: {}
+        properties:
+          diameter: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "mean diameter d (m); D_min = d (r-1)/(r ln r)"}
+          size_ratio: {type: number, exclusiveMinimum: 1, default: 2.0, description: "r = D_max/D_min"}
+          density: {type: number, exclusiveMinimum: 0, default: 2210.0, description: "material density rho (kg/m^3; mass per unit thickness rho*pi*r^2)"}
+      contact:
+        type: object
+        additionalProperties: false
+        description: Frictionless linear spring-dashpot in its rigid limit.
+        default: {}
+        properties:
+          kappa: {type: number, minimum: 10, default: 1.0e+4, description: "k_n/sigma_yy (rigid limit: results independent of it)"}
+          restitution: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05, description: "restitution e of a binary collision (the paper's e = 0 realised by a dashpot at 0.69 of critical)"}
+      integration: {$ref: "#/$defs/integration"}
+      coarse_grain: {$ref: "#/$defs/coarse_grain"}
+      width: {type: number, minimum: 4, default: 20, description: "cell width L/d (periodic in x)"}
+      height: {type: number, minimum: 8, default: 20, description: "target H/d between the walls' mean heights"}
+      wall_thickness: {type: number, exclusiveMinimum: 0, default: 3, description: "thickness of each glued wall layer (d)"}
+      pressure: {type: number, exclusiveMinimum: 0, default: 50.0, description: "sigma_yy held by the top wall's servo (Pa, per unit thickness)"}
+      packing_time: {type: number, exclusiveMinimum: 0, default: 0.5, description: "longest time of each packing phase (s)"}
+      compression:
+        type: object
+        additionalProperties: false
+        description: Isotropic frictionless compression of doubly periodic samples (the RCP measurement).
+        default: {}
+        properties:
+          start: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.4, description: "solid fraction of the random start"}
+          strain: {type: number, exclusiveMinimum: 0, default: 4.0e-3, description: "largest linear strain per stage"}
+          fine: {type: number, exclusiveMinimum: 0, default: 0.5, description: "smallest strain per stage, times kappa"}
+          relax: {type: number, exclusiveMinimum: 0, default: 10, description: "length of each relaxation cycle (collision times t_c)"}
+          cycles: {type: integer, minimum: 1, default: 20, description: "most relaxation cycles per stage"}
+          stop: {type: number, exclusiveMinimum: 1, default: 2.0, description: "stop at this pressure (units of sigma_yy)"}
+          max_stages: {type: integer, minimum: 1, default: 3000, description: "most stages before giving up (error)"}
+      rcp:
+        type: object
+        additionalProperties: false
+        description: Random close packing samples.
+        default: {}
+        properties:
+          samples: {type: integer, minimum: 1, default: 3, description: "independent samples"}
+          grains: {type: integer, minimum: 16, default: 400, description: "grains per sample"}
+      inertial_numbers:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+        default: [0.2, 0.1, 0.05, 0.02, 0.01, 0.005]
+        description: "nominal I = (v_x/H) d sqrt(rho/sigma_yy), one shear run each"
+      strain: {type: number, exclusiveMinimum: 0, default: 4.0, description: "shear strain of each run"}
+      min_time: {type: number, minimum: 0, default: 100, description: "least simulated time of each run (tau = d sqrt(rho/sigma_yy))"}
+      samples: {type: integer, minimum: 10, default: 400, description: "cheap series samples per run"}
+      snapshots: {type: integer, minimum: 2, default: 40, description: "snapshots with contacts per run"}
+      probe:
+        type: object
+        additionalProperties: false
+        description: "Stability study at one I: runs varying one of kappa, n_c, e from the defaults."
+        default: {}
+        properties:
+          inertial_number: {type: number, exclusiveMinimum: 0, default: 0.02, description: "nominal I of every probe"}
+          strain: {type: number, exclusiveMinimum: 0, default: 2.0, description: "strain of each probe"}
+          kappas: {type: array, items: {type: number, minimum: 10}, default: [1.0e+2, 1.0e+3, 1.0e+4, 1.0e+5], description: "kappa values"}
+          n_cs: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [2, 3, 5, 10, 50], description: "dt = t_c/n_c values (n_c <= 2 is refused by the engine)"}
+          restitutions: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, default: [0.01, 0.2], description: "restitution values"}

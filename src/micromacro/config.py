@@ -84,12 +84,24 @@ def load(path=None, overrides=None):
 # Which keys of a scene's section each stage reads: a rule's params hold only
 # these, so Snakemake reruns a stage only when something it uses changed.
 _COMMON = ("grains", "contact", "integration", "width", "height", "solid_fraction", "pressure")
+_S2 = ("grains", "contact", "integration", "pressure")
+_S2_CELL = ("width", "height", "wall_thickness")
+_S2_RUN = ("strain", "min_time", "samples", "snapshots")
 STAGE_KEYS = {
     "plane_shear": {
         "packing": _COMMON + ("packing_time",),
         "run": _COMMON + ("duration", "series_every", "snapshot_every"),
         "fields": ("grains", "coarse_grain"),
         "rheology": ("grains", "pressure", "height", "coarse_grain"),
+    },
+    "inertial_shear": {
+        "rcp": _S2 + ("compression", "rcp"),
+        "packing": _S2 + _S2_CELL + ("packing_time",),
+        "run": _S2 + _S2_CELL + _S2_RUN,
+        "probe": _S2 + _S2_CELL + _S2_RUN + ("probe",),
+        "fields": ("grains", "coarse_grain"),
+        "steady": ("grains", "pressure", "coarse_grain"),
+        "compare": ("grains", "pressure"),
     },
 }
 
