@@ -139,9 +139,10 @@ def geom(box, off):
 
 @jit(inline="always")
 def wgeom(box, off):
-    """Geometry tuple of :func:`wrap`: (lo x3, L x3, per x3, le_rate L_y, offset)."""
+    """Geometry tuple of :func:`wrap`: (lo x3, L x3, per x3, le_rate L_y, offset, le_rate, y_mid, affine)."""
     return (box.lo[0], box.lo[1], box.lo[2], box.L[0], box.L[1], box.L[2], float(box.periodic[0]),
-            float(box.periodic[1]), float(box.periodic[2]), box.geo[1], off)
+            float(box.periodic[1]), float(box.periodic[2]), box.geo[1], off, box.geo[0], box.lo[1] + 0.5 * box.L[1],
+            box.geo[5])
 
 
 @jit(fastmath=FASTMATH, inline="always")

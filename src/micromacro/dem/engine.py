@@ -4,7 +4,7 @@ This module owns the order of one time step, written once for 2D and 3D. A chunk
 the servo walls' half kick, ``step += 1``, ``t = step * dt`` and
 :func:`~micromacro.dem.integrate.first_half` (kick, drift, wrap); then every step is
 
-1. rebuild check ``2 max|disp| + |Delta LE shift| > skin`` -> sort by cell and rebuild the half
+1. rebuild check (:class:`~micromacro.dem.simulation.Simulation`'s ``rebuild_rule``) -> sort by cell and rebuild the half
    list (on overflow return to Python, which regrows and resumes mid-step);
 2. :func:`~micromacro.dem.forces.pair_forces` (parallel region 1) and the overlap guard;
 3. :func:`~micromacro.dem.integrate.finish_step` (parallel region 2): flat walls, second half
@@ -97,7 +97,11 @@ def _after_drift(ps, box, nl, fl, ws, bufs, dt, t):
     status, m = _flags(bufs)
     if status != OK:
         return status
-    if 2.0 * np.sqrt(m) + abs(box.geo[1] * t - nl.finfo[0]) > box.geo[2]:
+    if box.geo[5] != 0.0:  # affine rule (nl.finfo[1]: time of the last build)
+        extra = abs(box.geo[0]) * (t - nl.finfo[1]) * box.geo[4]
+    else:
+        extra = abs(box.geo[1] * t - nl.finfo[0])
+    if 2.0 * np.sqrt(m) + extra > box.geo[2]:
         if rebuild(ps, box, nl, fl, ws, t) > nl.j.shape[0]:
             return OVERFLOW
     return OK

@@ -38,17 +38,22 @@ def _drift_range(ps, ws, grav, dt, w, lim2, i0, i1, glued):
     hdt = 0.5 * dt
     m = 0.0
     bad = 0
+    # displacement about the Lees-Edwards streaming profile (w[11] = le_rate, w[12] = y_mid)
+    aff = w[13] != 0.0
     for i in range(i0, i1):
         g = ps.group[i]
         s = 0.0
         if g < 0:
             im = ps.invm[i]
+            y0 = ps.x[i, 1]
             for d in range(dim):
                 vd = ps.v[i, d] + hdt * (ps.f[i, d] * im + grav[d])
                 ps.v[i, d] = vd
                 ps.x[i, d] += dt * vd
                 ps.disp[i, d] += dt * vd
                 s += vd * vd
+            if aff:
+                ps.disp[i, 0] -= dt * w[11] * (0.5 * (y0 + ps.x[i, 1]) - w[12])
             ii = ps.invI[i]
             for d in range(dr):
                 ps.om[i, d] += hdt * ps.tq[i, d] * ii

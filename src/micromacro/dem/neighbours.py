@@ -8,10 +8,11 @@ excluded) is written in CSR form (``start`` [n+1], ``j`` [cap]). Capacity is all
 the compiled build reports the number of pairs it needed and the caller regrows and calls
 :func:`build_list` again (the history waits in the carry buffers meanwhile).
 
-Rebuild criterion (checked in :mod:`micromacro.dem.engine`): ``2 max_i |disp_i| + |Delta offset| > skin``, where
+Rebuild criterion (checked in :mod:`micromacro.dem.engine`, rules documented at
+:class:`~micromacro.dem.simulation.Simulation`): ``2 max_i |disp_i| + |Delta offset| > skin``, where
 ``disp_i`` is the displacement since the last build and ``Delta offset`` the change of the
 Lees–Edwards shift since then (the images across the sheared boundary move by it; the same
-correction as LAMMPS's box-change check). Cells have size >= ``2 r_max + skin``; an axis with
+correction as LAMMPS's box-change check), or its affine form about the streaming profile. Cells have size >= ``2 r_max + skin``; an axis with
 fewer than three cells is searched as one cell (so small test boxes work). In a Lees–Edwards box
 the rows across the y boundary are searched around the x position shifted by the offset.
 """
@@ -28,7 +29,7 @@ from micromacro.kernels import N_CHUNKS, jit
 #: float64[3] cell sizes; ``cell_start`` int64[ncell+1], ``cell_of`` int64[n]; ``perm``/``inv``
 #: int64[n] scratch; carry buffers ``c_start`` int64[n+1], ``c_partner`` int32[cap],
 #: ``c_hist`` [cap, hd]; ``info`` int64[4] = (pairs, builds, needed, -); ``finfo`` float64[2] =
-#: (unwrapped Lees–Edwards shift at the last build, -); scratch ``fs`` [n, 3], ``iscr`` int64[n].
+#: (unwrapped Lees–Edwards shift at the last build, time of the last build); scratch ``fs`` [n, 3], ``iscr`` int64[n].
 NList = namedtuple("NList", "start j hist pf chunk nc cs cell_start cell_of perm inv c_start c_partner c_hist info finfo fs iscr")
 
 
@@ -215,6 +216,7 @@ def sort_and_extract(ps, nl, fl, box, t):
         nl.cell_of[i] = nl.iscr[i]
     ps.disp[:, :] = 0.0
     nl.finfo[0] = box.geo[1] * t
+    nl.finfo[1] = t
     nl.info[1] += 1
     return npairs
 
@@ -231,6 +233,13 @@ def build_list(ps, nl, box, off):
     skin = box.geo[2]
     nc0, nc1, nc2 = nl.nc[0], nl.nc[1], nl.nc[2]
     le = box.geo[1] != 0.0
+    lx, ly, lz = box.L[0], box.L[1], box.L[2]
+    px = box.periodic[0] != 0
+    zr = 1 if nc2 >= 3 else 0
+    yr = 1 if nc1 >= 3 else 0
+    xr = 1 if nc0 >= 3 else 0
+    # an axis searched as one periodic cell gives no image shift: fall back to the minimum image
+    general = (box.periodic[1] != 0 and nc1 == 1) or (box.periodic[2] != 0 and nc2 == 1 and dim == 3)
     g = geom(box, off)
     cnt = 0
     for i in range(n):
@@ -241,30 +250,35 @@ def build_list(ps, nl, box, off):
         cz = ci // (nc0 * nc1)
         ri = ps.radius[i]
         gi = ps.group[i]
-        zr = 1 if nc2 >= 3 else 0
-        yr = 1 if nc1 >= 3 else 0
+        xi0 = ps.x[i, 0]
+        xi1 = ps.x[i, 1]
+        xi2 = ps.x[i, 2] if dim == 3 else 0.0
         for dz in range(-zr, zr + 1):
             z = cz + dz
+            sz = 0.0  # shift bringing j's image next to i
             if z < 0 or z >= nc2:
                 if box.periodic[2] == 0:
                     continue
+                sz = lz if z >= nc2 else -lz
                 z = z % nc2
             for dy in range(-yr, yr + 1):
                 y = cy + dy
                 xc = cx
+                sy = 0.0
+                sx = 0.0
                 if y < 0 or y >= nc1:
                     if box.periodic[1] == 0:
                         continue
+                    sy = ly if y >= nc1 else -ly
                     if le:
                         # row seen through the sheared image: centre on x -/+ offset
-                        sh = -off if y >= nc1 else off
-                        u = ps.x[i, 0] - box.lo[0] + sh
-                        u -= box.L[0] * np.floor(u / box.L[0])
+                        sx = off if y >= nc1 else -off
+                        u = xi0 - box.lo[0] - sx
+                        u -= lx * np.floor(u / lx)
                         xc = int(np.floor(u / nl.cs[0]))
                         if xc >= nc0:
                             xc = nc0 - 1
                     y = y % nc1
-                xr = 1 if nc0 >= 3 else 0
                 for dx in range(-xr, xr + 1):
                     x = xc + dx
                     if x < 0 or x >= nc0:
@@ -272,15 +286,18 @@ def build_list(ps, nl, box, off):
                             continue
                         x = x % nc0
                     c = (z * nc1 + y) * nc0 + x
-                    for j in range(nl.cell_start[c], nl.cell_start[c + 1]):
-                        if j <= i:
-                            continue
+                    for j in range(max(nl.cell_start[c], i + 1), nl.cell_start[c + 1]):
                         if gi >= 0 and ps.group[j] == gi:
                             continue
-                        ddx = ps.x[j, 0] - ps.x[i, 0]
-                        ddy = ps.x[j, 1] - ps.x[i, 1]
-                        ddz = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
-                        ddx, ddy, ddz, s = image(ddx, ddy, ddz, g)
+                        if general:
+                            ddx, ddy, ddz, s_ = image(ps.x[j, 0] - xi0, ps.x[j, 1] - xi1,
+                                                      (ps.x[j, 2] - xi2) if dim == 3 else 0.0, g)
+                        else:
+                            ddx = ps.x[j, 0] - xi0 + sx
+                            if px:
+                                ddx -= lx * np.floor(ddx / lx + 0.5)
+                            ddy = ps.x[j, 1] - xi1 + sy
+                            ddz = (ps.x[j, 2] - xi2 + sz) if dim == 3 else 0.0
                         rc = ri + ps.radius[j] + skin
                         if ddx * ddx + ddy * ddy + ddz * ddz < rc * rc:
                             if cnt < cap:

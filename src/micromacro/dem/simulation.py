@@ -57,6 +57,15 @@ class Simulation:
         Stop when an overlap exceeds this fraction of the pair's mean diameter.
     measure_kinetic : bool
         Include the kinetic part in :meth:`measure`'s stress.
+    rebuild_rule : {"affine", "absolute"}
+        Neighbour-list rebuild trigger. ``"absolute"``: ``2 max|disp| + |Delta LE shift| > skin``
+        (LAMMPS's rule with a deforming box). ``"affine"`` (default; same as absolute without
+        Lees–Edwards shear): displacements are measured about the streaming profile
+        ``u_x = le_rate (y - y_mid)`` and the trigger is ``2 max|disp| + |le_rate| Delta t r_c > skin``
+        (r_c = 2 r_max + skin): two grains that can come into contact are never more than r_c
+        apart in y, so the affine flow moves them by at most ``|le_rate| Delta t r_c`` relative to
+        each other -- also across the sheared boundary. It rebuilds ~10x less often in steady
+        shear.
 
     Attributes
     ----------
@@ -64,12 +73,14 @@ class Simulation:
     """
 
     def __init__(self, particles, box, model, walls=(), flat_walls=(), gravity=None, n_c=50, dt=None, skin=0.2,
-                 max_overlap=0.1, measure_kinetic=True):
-        self._configure(particles, box, model, walls, flat_walls, gravity, n_c, dt, skin, max_overlap, measure_kinetic)
+                 max_overlap=0.1, measure_kinetic=True, rebuild_rule="affine"):
+        self._configure(particles, box, model, walls, flat_walls, gravity, n_c, dt, skin, max_overlap, measure_kinetic,
+                        rebuild_rule)
         self._initial_build()
 
     # ------------------------------------------------------------------ setup
-    def _configure(self, p, box, model, walls, flat_walls, gravity, n_c, dt, skin, max_overlap, measure_kinetic):
+    def _configure(self, p, box, model, walls, flat_walls, gravity, n_c, dt, skin, max_overlap, measure_kinetic,
+                   rebuild_rule="affine"):
         if not isinstance(p, Particles) or not isinstance(box, Box) or not isinstance(model, ContactModel):
             raise TypeError("Simulation(particles: Particles, box: Box, model: ContactModel, ...)")
         n, dim = p.x.shape
@@ -91,7 +102,11 @@ class Simulation:
         if not 0 < dt < 0.5 * self.t_c:
             raise StabilityError(f"dt = {dt:g} >= t_c/2 = {0.5 * self.t_c:g}: refused", dt_over_tc=dt / self.t_c)
         self.dt = float(dt)
-        self._boxp = box.kernel_form(self.skin, self.max_overlap)
+        if rebuild_rule not in ("affine", "absolute"):
+            raise ValueError("rebuild_rule must be 'affine' or 'absolute'")
+        self.rebuild_rule = rebuild_rule
+        self._boxp = box.kernel_form(self.skin, self.max_overlap, 2.0 * p.radius.max() + self.skin,
+                                     rebuild_rule == "affine")
         dr = p.omega.shape[1]
         hd = ((1 if dim == 2 else 3) if model.frictional else 0)
         x = p.x.copy()
@@ -334,6 +349,7 @@ class Simulation:
                                 np.nan if w.servo_mass is None else w.servo_mass, w.servo_damping] for w in self.walls]).reshape(-1, 5)
         s["flat_walls"] = np.array([[w.axis, w.position, w.side] for w in self.flat_walls]).reshape(-1, 3)
         s["gravity"] = self.gravity.copy()
+        s["rebuild_rule"] = self.rebuild_rule
         s.update(dt=self.dt, t_c=self.t_c, n_c=float(self.n_c) if self.n_c is not None else np.nan, skin=self.skin,
                  max_overlap=self.max_overlap, measure_kinetic=self.measure_kinetic, rotation=self._ps.om.shape[1] > 0)
         return s
@@ -363,7 +379,7 @@ class Simulation:
         self = cls.__new__(cls)
         grav = np.asarray(s["gravity"])
         self._configure(p, box, model, walls, flats, grav, float(s["n_c"]), float(s["dt"]), float(s["skin"]),
-                        float(s["max_overlap"]), bool(s["measure_kinetic"]))
+                        float(s["max_overlap"]), bool(s["measure_kinetic"]), str(s.get("rebuild_rule", "affine")))
         for f in _PS_FIELDS:
             getattr(self._ps, f)[...] = s[f"ps_{f}"]
         npair = len(s["nl_j"])

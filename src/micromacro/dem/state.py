@@ -29,7 +29,9 @@ import numpy as np
 PState = namedtuple("PState", "x v om f tq disp radius mass invm invI cinvm group order")
 
 #: Box in kernel form: ``lo``, ``L`` float64[3] (third entry 1 in 2D); ``periodic`` int64[3];
-#: ``geo`` float64[4] = (le_rate, L_y * le_rate (speed of the image above), skin, max_overlap).
+#: ``geo`` float64[6] = (le_rate, L_y * le_rate (speed of the image above), skin, max_overlap,
+#: list cutoff 2 r_max + skin, 1.0 if displacements are measured about the Lees–Edwards
+#: streaming profile else 0.0).
 BoxP = namedtuple("BoxP", "lo L periodic geo")
 
 
@@ -176,7 +178,7 @@ class Box:
         s = self.le_rate * ly * t
         return s - lx * np.floor(s / lx)
 
-    def kernel_form(self, skin, max_overlap):
+    def kernel_form(self, skin, max_overlap, cutoff=0.0, affine=True):
         lo = np.zeros(3)
         L = np.ones(3)
         per = np.zeros(3, np.int64)
@@ -184,5 +186,6 @@ class Box:
         lo[:d] = self.lo
         L[:d] = self.length
         per[:d] = self.periodic
-        geo = np.array([self.le_rate, self.le_rate * L[1], float(skin), float(max_overlap)])
+        geo = np.array([self.le_rate, self.le_rate * L[1], float(skin), float(max_overlap), float(cutoff),
+                        1.0 if (affine and self.le_rate != 0.0) else 0.0])
         return BoxP(lo, L, per, geo)
