@@ -93,15 +93,17 @@ STAGE_KEYS = {
         "run": _COMMON + ("duration", "series_every", "snapshot_every"),
         "fields": ("grains", "coarse_grain"),
         "rheology": ("grains", "pressure", "height", "coarse_grain"),
+        "transient": ("coarse_grain",),
+        "compare": ("coarse_grain",),
     },
     "inertial_shear": {
         "rcp": _S2 + ("compression", "rcp"),
         "packing": _S2 + _S2_CELL + ("packing_time",),
         "run": _S2 + _S2_CELL + _S2_RUN,
-        "probe": _S2 + _S2_CELL + _S2_RUN + ("probe",),
+        "probe": _S2 + _S2_CELL + _S2_RUN + ("probe", "coarse_grain"),
         "fields": ("grains", "coarse_grain"),
         "steady": ("grains", "pressure", "coarse_grain"),
-        "compare": ("grains", "pressure"),
+        "compare": ("contact", "integration"),
     },
 }
 

@@ -18,7 +18,7 @@ import traceback
 import numpy as np
 
 from .io import runfile
-from .io.atomic import atomic_h5, atomic_path, write_json
+from .io.atomic import atomic_h5, atomic_path, create_dataset, write_json
 from .io.provenance import attach, provenance
 from .progress import Progress, get_logger
 
@@ -71,6 +71,14 @@ def _seed(master, *keys):
 
 
 # --------------------------------------------------------------------- S1: plane shear
+def _provenance_of(path):
+    """The provenance record of an HDF5 artifact (dict)."""
+    import h5py
+
+    with h5py.File(path, "r") as h5:
+        return json.loads(h5.attrs["provenance"])
+
+
 @rule
 def plane_shear_packing(inputs, outputs, params, wildcards, log=None, threads=1):
     """Dense S1 packing between rough plates (scenes.plane_shear.make_packing)."""
@@ -208,11 +216,368 @@ def plane_shear_rheology(inputs, outputs, params, wildcards, log=None, threads=1
 
 
 @rule
+def plane_shear_transient(inputs, outputs, params, wildcards, log=None, threads=1):
+    """The transient of one S1 run, snapshot by snapshot (seed 002 figs. 2, 4–8): scalars, profiles,
+    layer velocities, plate friction, the T/A/S stages detected from the data and the polar
+    distributions P(θ), f_n(θ), f_t(θ) at the stage moments."""
+    from .micro import anisotropy_histogram
+    from .scenes import plane_shear as ps
+
+    logger = get_logger("plane_shear_transient", log)
+    opts = params["scene"]["coarse_grain"]
+    meta = _provenance_of(inputs["run"])
+    scene = ps.PlaneShear.from_config(meta["params"]["scene"])
+    velocity = meta["stats"]["plate_velocity"]
+    snapshots = runfile.read_snapshots(inputs["run"])
+    grid = ps.profile_grid(snapshots, scene.d, opts["spacing"])
+    edges = ps.layer_edges(snapshots[-1], scene.d)
+    rows, profiles, layers = [], [], []
+    for snap in snapshots:
+        scalars, prof, lay = ps.transient_state(snap, scene, velocity, grid, edges, opts)
+        rows.append(scalars)
+        profiles.append(prof)
+        layers.append(lay)
+    series = {k: np.array([r[k] for r in rows]) for k in ps.TRANSIENT_SCALARS}
+    series.update(ps.plate_friction(runfile.read_series(inputs["run"]), series["t"]))
+    series["eps_yy"] = (series["gap"] - series["gap"][0]) / series["gap"][0]
+    stages = ps.detect_stages(series["t"], series["dh_f"], series["exx_rate"])
+    logger.info("%d snapshots; stages %s", len(snapshots), stages)
+    with atomic_h5(outputs["transient"]) as h5:
+        attach(h5, provenance(params, paper_velocity=meta["stats"]["paper_velocity"], plate_velocity=velocity,
+                              inertial_number=meta["stats"]["inertial_number"], **stages))
+        grp = h5.create_group("series")
+        for key, value in series.items():
+            create_dataset(grp, key, value)
+        grp = h5.create_group("profiles")
+        create_dataset(grp, "y", grid)
+        for key in profiles[0]:
+            create_dataset(grp, key, np.array([p[key] for p in profiles]))
+        create_dataset(h5, "layers/edges", edges)
+        create_dataset(h5, "layers/vx", np.array(layers))
+        grp = h5.create_group("polar")
+        for k in ps.moments(series["t"], stages):
+            hist = anisotropy_histogram(snapshots[k]).histograms
+            sub = grp.create_group(f"{k:05d}")
+            sub.attrs["t"] = snapshots[k].t
+            for key in ("theta", "P", "f_n", "f_t"):
+                create_dataset(sub, key, hist[key])
+
+
+@rule
 def s1_fig13_mu_I(inputs, outputs, params, wildcards, log=None, threads=1):
     """Seed 002 fig. 13: steady μ′, μ_e, μ* against I with their μ(I) fits."""
     from .figures import s1
 
     s1.fig13_mu_I(inputs["table"], inputs["fits"], outputs["figure"])
+
+
+# --------------------------------------------------------------------- S2: inertial shear (seed 004)
+def _s2_scene(params, **override):
+    from .scenes import inertial_shear as s2
+
+    return s2.InertialShear.from_config(params["scene"], **override)
+
+
+def _s2_reference(params):
+    """The study's κ, n_c and e: the reference probe's (from the ``contact`` and ``integration`` keys)."""
+    cfg = params["scene"]
+    return {"kappa": cfg["contact"]["kappa"], "n_c": cfg["integration"]["n_c"],
+            "restitution": cfg["contact"]["restitution"]}
+
+
+@rule
+def inertial_shear_rcp(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Random close packing of S2's size law: isotropic frictionless compression of periodic samples."""
+    from .scenes import inertial_shear as s2
+
+    logger = get_logger("inertial_shear_rcp", log)
+    cfg = params["scene"]
+    scene = _s2_scene(params)
+    start, samples, steps = time.perf_counter(), [], 0
+    for k in range(cfg["rcp"]["samples"]):
+        seed = _seed(params["seed"], "inertial_shear", "rcp", str(k))
+        result = s2.measure_rcp(scene, cfg["rcp"]["grains"], np.random.default_rng(seed), cfg["compression"])
+        logger.info("sample %d (seed %d): nu(sigma_yy) = %.5f, nu_J = %.5f, B = %.4g Pa, %d steps", k, seed,
+                    result["nu_p"], result["nu_J"], result["bulk_modulus"], result["steps"])
+        samples.append(dict(result, seed=seed))
+        steps += result["steps"]
+    summary = {}
+    for key in ("nu_p", "nu_J"):
+        values = np.array([s[key] for s in samples])
+        summary[key] = float(values.mean())
+        summary[key + "_err"] = float(values.std(ddof=1) / np.sqrt(len(values))) if len(values) > 1 else None
+    write_json(outputs["rcp"], {"provenance": provenance(params, steps=steps), "samples": samples, **summary})
+    _perf(outputs["perf"], "inertial_shear_rcp", time.perf_counter() - start, steps, cfg["rcp"]["grains"], threads)
+
+
+@rule
+def inertial_shear_packing(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Dense S2 packing between glued-grain walls (scenes.inertial_shear.make_packing)."""
+    from .scenes import inertial_shear as s2
+
+    logger = get_logger("inertial_shear_packing", log)
+    scene = _s2_scene(params)
+    seed = _seed(params["seed"], "inertial_shear", "packing")
+    start = time.perf_counter()
+
+    def progress(sim):
+        m = sim.measure()
+        logger.info("packing t = %.4g s step %d: E_kin = %.3g J/m, contacts %d", m["t"], m["step"],
+                    m["kinetic_energy"], m["n_contacts"])
+
+    snap, stats = s2.make_packing(scene, np.random.default_rng(seed), params["scene"]["packing_time"], progress)
+    logger.info("packing done: %s", stats)
+    with atomic_h5(outputs["packing"]) as h5:
+        attach(h5, provenance(params, seed=seed, **stats))
+        runfile.write_box(h5, snap.box_lo, snap.box_hi, snap.periodic)
+        runfile.write_particles(h5, snap)
+        runfile.write_snapshot(h5, 0, snap)
+    _perf(outputs["perf"], "inertial_shear_packing", time.perf_counter() - start, stats["steps"], snap.n, threads)
+
+
+def _s2_shear(scene, packing, inertial_number, strain, cfg, logger, label, model=None):
+    """Run one S2 shear simulation; returns (sim, series, snapshots, wall time).
+
+    ``cfg`` gives ``min_time``, ``samples`` and ``snapshots`` (per run); the
+    snapshot cadence is a whole number of series intervals.
+    """
+    from .scenes import inertial_shear as s2
+    from .packing import wall_gap
+
+    sim = s2.shear_simulation(scene, packing, inertial_number, model)
+    total = int(np.ceil(s2.run_length(scene, inertial_number, strain, cfg["min_time"]) / sim.dt))
+    every = max(1, total // cfg["samples"])
+    snap_every = every * max(1, total // (cfg["snapshots"] * every))
+    logger.info("%s: I = %g, %d particles, dt = %.4g s = t_c/%g, %d steps (series every %d, snapshots every %d)",
+                label, inertial_number, sim.n, sim.dt, sim.t_c / sim.dt, total, every, snap_every)
+    progress = Progress(logger, label, total, sim.n)
+    gap0 = wall_gap(packing)
+    series, snapshots = {}, []
+    start = time.perf_counter()
+    while sim.step < total:
+        if sim.step % snap_every == 0:
+            snapshots.append(sim.snapshot())
+        sim.run(min(every, total - sim.step))
+        for key, value in s2.series_sample(sim, gap0).items():
+            series.setdefault(key, []).append(value)
+        progress.update(sim.step, sim.t)
+    snapshots.append(sim.snapshot())
+    progress.update(sim.step, sim.t, force=True)
+    return sim, series, snapshots, time.perf_counter() - start
+
+
+@rule
+def inertial_shear_run(inputs, outputs, params, wildcards, log=None, threads=1):
+    """One S2 shear run at nominal I = ``wildcards['inertial']``: series and snapshots."""
+    logger = get_logger("inertial_shear_run", log)
+    cfg = params["scene"]
+    scene = _s2_scene(params)
+    inertial = float(wildcards["inertial"])
+    (packing,) = runfile.read_snapshots(inputs["packing"])
+    sim, series, snapshots, wall = _s2_shear(scene, packing, inertial, cfg["strain"], cfg, logger,
+                                             f"inertial_shear I{wildcards['inertial']}")
+    with atomic_h5(outputs["run"]) as h5:
+        attach(h5, provenance(params, inertial_number=inertial, shear_rate=scene.shear_rate(inertial), dt=sim.dt,
+                              t_c=sim.t_c, steps=sim.step, particle_steps=sim.step * sim.n))
+        runfile.write_box(h5, packing.box_lo, packing.box_hi, packing.periodic)
+        runfile.write_particles(h5, packing)
+        runfile.write_series(h5, series)
+        for k, snap in enumerate(snapshots):
+            runfile.write_snapshot(h5, k, snap)
+    _perf(outputs["perf"], f"inertial_shear_run I{inertial:g}", wall, sim.step, sim.n, threads)
+
+
+@rule
+def inertial_shear_probe(inputs, outputs, params, wildcards, log=None, threads=1):
+    """One stability probe: the run at the probe I with κ, n_c, e from the wildcards.
+
+    Writes the steady summary (:func:`micromacro.scenes.inertial_shear.probe_summary`)
+    or, when the engine refuses the run (:class:`micromacro.dem.StabilityError`),
+    ``status: refused`` with the engine's diagnostics: a refusal is a result.
+    """
+    from .dem import StabilityError
+    from .scenes import inertial_shear as s2
+
+    logger = get_logger("inertial_shear_probe", log)
+    cfg = params["scene"]
+    kappa, n_c, e = float(wildcards["kappa"]), float(wildcards["nc"]), float(wildcards["e"])
+    label = f"probe k{wildcards['kappa']}_n{wildcards['nc']}_e{wildcards['e']}"
+    scene = _s2_scene(params, kappa=kappa, n_c=n_c, restitution=e)
+    (packing,) = runfile.read_snapshots(inputs["packing"])
+    probe = cfg["probe"]
+    record = {"kappa": kappa, "n_c": n_c, "restitution": e, "inertial_number": probe["inertial_number"]}
+    try:
+        sim, series, snapshots, wall = _s2_shear(scene, packing, probe["inertial_number"], probe["strain"],
+                                                 dict(cfg, snapshots=10), logger, label)
+    except StabilityError as exc:
+        logger.info("refused: %s", exc)
+        record.update(status="refused", reason=exc.reason, dt_over_tc=exc.dt_over_tc, max_overlap=exc.max_overlap,
+                      step=exc.step)
+        wall, steps, n = 0.0, exc.step, packing.n
+    else:
+        record.update(status="ok", dt_over_tc=sim.dt / sim.t_c, steps=sim.step, **s2.probe_summary(series, snapshots, cfg["coarse_grain"]["steady_from"]))
+        steps, n = sim.step, sim.n
+    write_json(outputs["probe"], {"provenance": provenance(params), **record})
+    _perf(outputs["perf"], label, wall, steps, n, threads)
+
+
+@rule
+def inertial_shear_fields(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Time-averaged profile across the gap over the steady window: the coarse-graining of S1."""
+    plane_shear_fields(inputs, outputs, params, wildcards, log, threads)
+
+
+@rule
+def inertial_shear_steady(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Steady rheology and microstructure of every S2 run, the fits of eqs. 10–11, and table 1."""
+    import h5py
+    import pandas as pd
+
+    from . import cg
+    from .fits import fit
+    from .scenes import inertial_shear as s2
+    from .scenes import plane_shear as ps
+
+    logger = get_logger("inertial_shear_steady", log)
+    cfg = params["scene"]
+    d, opts = cfg["grains"]["diameter"], cfg["coarse_grain"]
+    rows = []
+    for fields_path, run_path in zip(inputs["fields"], inputs["runs"]):
+        with h5py.File(run_path, "r") as h5:
+            meta = json.loads(h5.attrs["provenance"])
+        scene = s2.InertialShear.from_config(meta["params"]["scene"])
+        with h5py.File(fields_path, "r") as h5:
+            fields = cg.fields_from_h5(h5["profile"])
+            t_from = json.loads(h5.attrs["provenance"])["stats"]["t_from"]
+        snapshots = runfile.read_snapshots(run_path, t_min=t_from)
+        margin = scene.wall_thickness / 2 + 2 * opts["width"] * d + d
+        bulk = ps.bulk_mask(fields.grid["y"], snapshots, margin)
+        row = {"I_nominal": meta["stats"]["inertial_number"]}
+        row.update(s2.steady_state(fields, bulk, snapshots, scene))
+        logger.info("I = %g: %s", row["I_nominal"], {k: round(float(v), 5) for k, v in row.items()})
+        rows.append(row)
+    table = pd.DataFrame(rows).sort_values("I_nominal")
+    with atomic_path(outputs["table"]) as tmp:
+        table.to_csv(tmp, index=False, float_format="%.10g")
+    reports = {}
+    for name, law in (("mu", "mu_power"), ("sin_phi_star", "mu_power"), ("nu", "nu_power")):
+        err = table[name + "_err"].to_numpy()
+        yerr = err if np.all(np.isfinite(err)) and np.all(err > 0) else None
+        report = fit(law, table["I"].to_numpy(), table[name].to_numpy(), yerr=yerr,
+                     columns={"x": ["I"], "y": name, "yerr": None if yerr is None else name + "_err"})
+        logger.info("%s: %s", name, report.summary())
+        reports[name] = report.to_dict()
+    write_json(outputs["fits"], {"provenance": provenance(params), "fits": reports})
+    with atomic_path(outputs["angles"]) as tmp:
+        s2.table1(table).to_csv(tmp, index=False, float_format="%.6g")
+
+
+@rule
+def inertial_shear_compare(inputs, outputs, params, wildcards, log=None, threads=1):
+    """``s2_vs_paper.csv``: every number seed 004 reports for disks against this study's."""
+    import pandas as pd
+
+    from .scenes import inertial_shear as s2
+
+    with open(inputs["fits"]) as fh:
+        fits = json.load(fh)["fits"]
+    with open(inputs["rcp"]) as fh:
+        rcp = json.load(fh)
+    probes = []
+    for path in inputs["probes"]:
+        with open(path) as fh:
+            probes.append(json.load(fh))
+    table = s2.compare_with_paper(pd.read_csv(inputs["table"]), fits, rcp, probes, _s2_reference(params))
+    with atomic_path(outputs["table"]) as tmp:
+        table.to_csv(tmp, index=False, float_format="%.6g")
+
+
+@rule
+def s2_fig02_velocity(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 004 fig. 2: velocity profiles at the smallest and largest I."""
+    from .figures import s2
+
+    s2.fig02_velocity(inputs["fields"], inputs["table"], outputs["figure"])
+
+
+@rule
+def s2_fig03_delta(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 004 fig. 3 and table 1: Δ and θ₁ against I."""
+    from .figures import s2
+
+    s2.fig03_delta(inputs["table"], inputs["angles"], outputs["figure"])
+
+
+@rule
+def s2_fig04_mu_I(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 004 fig. 4: μ and sin φ* against I with eq. 10 fits."""
+    from .figures import s2
+
+    s2.fig04_mu_I(inputs["table"], inputs["fits"], outputs["figure"])
+
+
+@rule
+def s2_fig05_nu_I(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 004 fig. 5: ν against I with the eq. 11 fit and the measured RCP."""
+    from .figures import s2
+
+    s2.fig05_nu_I(inputs["table"], inputs["fits"], inputs["rcp"], outputs["figure"])
+
+
+@rule
+def s2_fig06_network(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 004 fig. 6: contact networks at the smallest and largest I."""
+    from .figures import s2
+
+    s2.fig06_network(inputs["runs"], outputs["figure"])
+
+
+@rule
+def s2_fig07_connectivity(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 004 fig. 7: P_c, z, z* against I."""
+    from .figures import s2
+
+    s2.fig07_connectivity(inputs["table"], outputs["figure"])
+
+
+@rule
+def s2_fig09_polar(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 004 fig. 9: polar P(θ), f_n(θ) with eq. 12 fits."""
+    from .figures import s2
+
+    s2.fig09_polar(inputs["runs"], params["scene"]["coarse_grain"]["steady_from"], outputs["figure"])
+
+
+@rule
+def s2_fig10_mu_anisotropy(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 004 fig. 10: μ against its eq. 15 estimate from the anisotropies."""
+    from .figures import s2
+
+    s2.fig10_mu_anisotropy(inputs["table"], outputs["figure"])
+
+
+@rule
+def s2_fig11_anisotropy(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 004 fig. 11: a_c, a_n, θ_c, θ_n against I."""
+    from .figures import s2
+
+    s2.fig11_anisotropy(inputs["table"], outputs["figure"])
+
+
+@rule
+def s2_cost_accuracy(inputs, outputs, params, wildcards, log=None, threads=1):
+    """S2 cost of each I point and error of μ₀, ν₀ against total CPU time."""
+    from .figures import s2
+
+    s2.cost_accuracy(inputs["table"], inputs["perf"], outputs["figure"])
+
+
+@rule
+def s2_stability(inputs, outputs, params, wildcards, log=None, threads=1):
+    """S2 stability probes: results against κ, dt/t_c, e; refusals marked."""
+    from .figures import s2
+
+    s2.stability(inputs["probes"], _s2_reference(params), outputs["figure"])
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -253,3 +253,153 @@ def _block_error(values, n_blocks=5):
         return np.nan
     means = np.array([b.mean() for b in np.array_split(values, n_blocks)])
     return means.std(ddof=1) / np.sqrt(n_blocks)
+
+
+# --------------------------------------------------------------------- transient (seed 002 §3–5)
+#: Flowing-layer threshold: a layer flows when its mean V_x exceeds this fraction of V (seed 002 §3.1).
+FLOW_THRESHOLD = 0.01
+#: Steady (S) stage: the smoothed ε̇ᵉₓₓ stays within this fraction of its final plateau.
+STEADY_TOLERANCE = 0.05
+
+#: Per-snapshot scalars of :func:`transient_state`, with units.
+TRANSIENT_SCALARS = {
+    "t": "s", "exx_rate": "1", "gap": "m", "dh_f": "1", "sigma_xx": "Pa", "sigma_yy": "Pa", "sigma_xy": "Pa",
+    "mu_e": "1", "phi": "1", "Z": "1", "N_c": "1", "N_s": "1", "N_w": "1", "R_s": "1", "B_s": "1",
+    "a_c": "1", "a_n": "1", "a_t": "1", "theta_c": "rad", "theta_n": "rad", "theta_t": "rad", "mu_star": "1",
+}
+
+
+def layer_edges(snapshot, d):
+    """Edges (m) of layers one d thick between the plates' centre lines + d/2 (the free grains' room)."""
+    lo = snapshot.x[snapshot.group == BOTTOM, 1].mean() + d / 2
+    hi = snapshot.x[snapshot.group == TOP, 1].mean() - d / 2
+    n = max(1, int(round((hi - lo) / d)))
+    return np.linspace(lo, hi, n + 1)
+
+
+def layer_means(snapshot, edges, values):
+    """Mean of ``values`` [n] over the free grains of each layer (NaN where a layer is empty)."""
+    free = snapshot.group < 0
+    k = np.digitize(snapshot.x[free, 1], edges) - 1
+    inside = (k >= 0) & (k < len(edges) - 1)
+    count = np.bincount(k[inside], minlength=len(edges) - 1)
+    total = np.bincount(k[inside], weights=values[free][inside], minlength=len(edges) - 1)
+    return np.where(count > 0, total / np.maximum(count, 1), np.nan)
+
+
+def flowing_fraction(layer_vx, plate_velocity, threshold=FLOW_THRESHOLD):
+    """DH_F = H_F/H: the fraction of layers whose mean V_x exceeds ``threshold`` · V (seed 002 §3.1).
+
+    Layers are of equal thickness, so the fraction of flowing layers is the flowing height
+    over the height; empty layers count as not flowing.
+    """
+    return float(np.mean(np.nan_to_num(layer_vx, nan=0.0) > threshold * plate_velocity))
+
+
+def detect_stages(t, dh_f, exx_rate, tolerance=STEADY_TOLERANCE, window=None):
+    """Stage boundaries of the transient from the data (seed 002 §3.1).
+
+    - end of transmission (T → A): the first time the flowing region spans the cell, DH_F = 1;
+    - start of stabilisation (A → S): the first time after which the running mean of ε̇ᵉₓₓ
+      (``window`` samples, default 5 % of the record, at least 3) stays within ``tolerance`` of
+      its plateau, the mean over the last quarter of the record.
+
+    Returns
+    -------
+    dict
+        ``t_T``, ``t_S`` (s; NaN when not reached), ``plateau`` (final ε̇ᵉₓₓ), ``ordered``
+        (0 < t_T ≤ t_S), ``window``.
+    """
+    t, dh_f, exx_rate = (np.asarray(a, dtype=float) for a in (t, dh_f, exx_rate))
+    full = np.nonzero(dh_f >= 1.0)[0]
+    t_T = float(t[full[0]]) if full.size else np.nan
+    window = max(3, int(round(0.05 * t.size))) if window is None else int(window)
+    smooth = np.convolve(exx_rate, np.ones(window) / window, mode="same")
+    plateau = float(exx_rate[-max(1, t.size // 4):].mean())
+    outside = np.abs(smooth[: t.size - window // 2] - plateau) > tolerance * plateau
+    last_out = np.nonzero(outside)[0]
+    start = 0 if not last_out.size else last_out[-1] + 1
+    t_S = float(t[start]) if start < t.size - window // 2 else np.nan
+    t_S = max(t_S, t_T) if np.isfinite(t_T) and np.isfinite(t_S) else t_S
+    return {"t_T": t_T, "t_S": t_S, "plateau": plateau, "window": window,
+            "ordered": bool(np.isfinite(t_T) and np.isfinite(t_S) and 0 < t_T <= t_S)}
+
+
+def transient_state(snapshot, scene, plate_velocity, grid, edges, opts):
+    """Scalars and profiles of one snapshot of the transient (seed 002 eqs. 2–7, figs. 2–8).
+
+    Parameters
+    ----------
+    snapshot : Snapshot
+    scene : PlaneShear
+    plate_velocity : float
+        V of this cell (m/s).
+    grid : ndarray [g]
+        Profile points (m), :func:`profile_grid`.
+    edges : ndarray [layers + 1]
+        Layer edges (m), :func:`layer_edges`.
+    opts : dict
+        The ``coarse_grain`` config (kernel, width in d).
+
+    Returns
+    -------
+    scalars : dict
+        :data:`TRANSIENT_SCALARS`: ε̇ᵉₓₓ = (2/N_p) Σ Vₓ/V (eq. 2); H_t; DH_F; bulk stress
+        (contact + kinetic with δV relative to the local mean, eq. 3) and μ_e = σ_xy/σ_yy,
+        bulk φ; Z (contacts per free grain, wall contacts included), N_c, N_s (f ≥ ⟨f⟩), N_w,
+        R_s = N_s/N_c, B_s = Σ_s f/Σ f (grain–grain contacts); a_c, a_n, a_t and their
+        directions (eq. 5, tensor method), μ* = ½(a_c + a_n + a_t) (eq. 6).
+    profiles : dict of ndarray [g]
+        ``vx``, ``vy`` (m/s), ``P`` = σ_yy(y) (Pa), ``gdot`` = ∂Vₓ/∂y (1/s) and the local
+        I(y) = |∂Vₓ/∂y| d / sqrt(P(y)/ρ) (eq. 7).
+    layers : ndarray [layers]
+        Layer-mean Vₓ (m/s) in the layers of ``edges``.
+    """
+    from .. import cg
+    from ..micro import anisotropy_tensor, coordination, strong_weak
+
+    d = scene.d
+    free = snapshot.group < 0
+    fields = cg.profile(snapshot, grid, axis=1, kernel=opts["kernel"], width=opts["width"] * d)
+    bulk = bulk_mask(grid, [snapshot], 3 * opts["width"] * d + d)
+    sigma = fields.data["stress"]
+    sig_bulk = sigma[bulk].mean(axis=0)
+    vel = fields.data["velocity"]
+    gdot = fields.data["velocity_gradient"][:, 0, 1]
+    pressure = sigma[:, 1, 1]
+    inertial = np.abs(gdot) * d / np.sqrt(np.maximum(pressure, 1e-12 * scene.pressure) / scene.density)
+    layers = layer_means(snapshot, edges, snapshot.v[:, 0])
+    net, aniso = strong_weak(snapshot), anisotropy_tensor(snapshot)
+    scalars = {
+        "t": snapshot.t, "exx_rate": 2 * snapshot.v[free, 0].mean() / plate_velocity, "gap": plate_gap(snapshot),
+        "dh_f": flowing_fraction(layers, plate_velocity),
+        "sigma_xx": sig_bulk[0, 0], "sigma_yy": sig_bulk[1, 1], "sigma_xy": sig_bulk[0, 1],
+        "mu_e": sig_bulk[0, 1] / sig_bulk[1, 1], "phi": fields.data["volume_fraction"][bulk].mean(),
+        "Z": coordination(snapshot).Z, "N_c": net.N_c, "N_s": net.N_s, "N_w": net.N_w, "R_s": net.R_s,
+        "B_s": net.B_s, "a_c": aniso.a_c, "a_n": aniso.a_n, "a_t": aniso.a_t, "theta_c": aniso.theta_c,
+        "theta_n": aniso.theta_n, "theta_t": aniso.theta_t, "mu_star": 0.5 * (aniso.a_c + aniso.a_n + aniso.a_t),
+    }
+    profiles = {"vx": vel[:, 0], "vy": vel[:, 1], "P": pressure, "gdot": gdot, "I": inertial}
+    return scalars, profiles, layers
+
+
+def plate_friction(series, times):
+    """Top-plate σ_n, σ_t (Pa) and μ′ = σ_t/σ_n (eq. 4) averaged over the series samples
+    between consecutive ``times`` (the first interval ends at ``times[0]``, so it holds one sample)."""
+    t = series["t"]
+    idx = np.searchsorted(t, times, side="right")
+    lo = np.concatenate([[max(idx[0] - 1, 0)], idx[:-1]])
+    hi = np.maximum(idx, lo + 1)
+    sn = np.array([series["sigma_n"][a:b].mean() for a, b in zip(lo, hi)])
+    st = np.array([series["sigma_t"][a:b].mean() for a, b in zip(lo, hi)])
+    return {"sigma_n": sn, "sigma_t": st, "mu_prime": st / sn}
+
+
+def moments(t, stages):
+    """The moments of the polar plots and network pictures (paper: initial, inside T, end of T,
+    inside A, start of S, end), from the detected stages; each mapped to the nearest snapshot time."""
+    t = np.asarray(t)
+    t_T = stages["t_T"] if np.isfinite(stages["t_T"]) else 0.25 * t[-1]
+    t_S = stages["t_S"] if np.isfinite(stages["t_S"]) else 0.75 * t[-1]
+    wanted = [t[0], 0.5 * t_T, t_T, 0.5 * (t_T + t_S), t_S, t[-1]]
+    return sorted({int(np.argmin(np.abs(t - w))) for w in wanted})
