@@ -33,3 +33,50 @@ plane_shear:              # scene S1: 2D plane shear of frictional disks (seed 0
   duration: 2.0           # simulated shear time per run (s)
   series_every: 200       # steps between series samples
   snapshot_every: 4000    # steps between snapshots with contacts
+
+inertial_shear:           # scene S2: inertial shear of frictionless disks between glued-grain walls (seed 004)
+  enabled: true           # build its figures and tables in `rule all`
+  grains:
+    diameter: 1.0e-3      # mean diameter d (m); D in [D_min, 2 D_min], equal area per diameter class
+    size_ratio: 2.0       # D_max/D_min
+    density: 2210.0       # rho (kg/m^3)
+  contact:
+    kappa: 1.0e+4         # k_n/sigma_yy: rigid limit (see the kappa probes)
+    restitution: 0.05     # e -> 0 (dashpot at 0.69 of critical; see the e probes)
+  integration:
+    n_c: 25               # dt = t_c/25 (see the n_c probes)
+    skin: 0.2             # Verlet skin (d)
+    max_overlap: 0.1      # stability guard (fraction of d)
+  coarse_grain:
+    kernel: gaussian      # truncated Gaussian, cut at 3w
+    width: 0.5            # w (d)
+    spacing: 0.5          # profile grid spacing (d)
+    steady_from: 0.4      # steady window: the last 60 % of each run
+    blocks: 5             # block averages for standard errors
+  width: 20               # L/d (paper: 200)
+  height: 20              # H/d between the walls' mean heights (paper: 15 000 grains / 200 d ~ 90 d)
+  wall_thickness: 3       # glued layers 3 d thick, as in the paper
+  pressure: 50.0          # sigma_yy (Pa)
+  packing_time: 2.0       # longest time of each packing phase (s)
+  compression:            # RCP: isotropic frictionless compression of periodic samples
+    start: 0.4            # random start at nu = 0.4
+    strain: 4.0e-3        # largest linear strain per stage
+    fine: 0.5             # smallest strain per stage x kappa
+    relax: 10             # relaxation cycle (t_c)
+    cycles: 20            # most cycles per stage
+    stop: 2.0             # up to p = 2 sigma_yy
+    max_stages: 3000      # give up (error) after this many stages
+  rcp:
+    samples: 3            # independent samples
+    grains: 400           # grains per sample (~ the shear cell's)
+  inertial_numbers: [0.2, 0.1, 0.05, 0.02, 0.01, 0.005]   # nominal I (paper: 6.2e-6 ... 0.2)
+  strain: 4.0             # shear strain per run (paper: 4 at small I ... 50 at large I)
+  min_time: 100           # and at least 100 tau per run
+  samples: 400            # series samples per run
+  snapshots: 40           # snapshots with contacts per run
+  probe:                  # stability: one parameter varied at a time from the values above
+    inertial_number: 0.02 # nominal I of the probes
+    strain: 2.0           # strain per probe
+    kappas: [1.0e+2, 1.0e+3, 1.0e+4, 1.0e+5]
+    n_cs: [2, 3, 5, 10, 50]           # n_c = 2 is refused by the engine (dt >= t_c/2)
+    restitutions: [0.01, 0.2]

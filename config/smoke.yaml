@@ -33,3 +33,50 @@ plane_shear:              # scene S1 at a toy size
   duration: 0.1           # shear time per run (s)
   series_every: 100       # steps between series samples
   snapshot_every: 1000    # steps between snapshots
+
+inertial_shear:           # scene S2 at a toy size
+  enabled: true           # build its figures and tables in `rule all`
+  grains:
+    diameter: 1.0e-3      # mean diameter d (m); D in [D_min, 2 D_min], equal area per diameter class
+    size_ratio: 2.0       # D_max/D_min
+    density: 2210.0       # rho (kg/m^3)
+  contact:
+    kappa: 1.0e+3         # k_n/sigma_yy: softer, fewer steps
+    restitution: 0.05     # e -> 0 (dashpot at 0.69 of critical; see the e probes)
+  integration:
+    n_c: 25               # dt = t_c/25 (see the n_c probes)
+    skin: 0.2             # Verlet skin (d)
+    max_overlap: 0.1      # stability guard (fraction of d)
+  coarse_grain:
+    kernel: gaussian      # truncated Gaussian, cut at 3w
+    width: 0.5            # w (d)
+    spacing: 0.5          # profile grid spacing (d)
+    steady_from: 0.4      # steady window: the last 60 % of each run
+    blocks: 2             # two blocks
+  width: 8                # L/d
+  height: 10              # H/d
+  wall_thickness: 3       # glued layers 3 d thick, as in the paper
+  pressure: 50.0          # sigma_yy (Pa)
+  packing_time: 1.0       # longest time of each packing phase (s)
+  compression:            # RCP: isotropic frictionless compression of periodic samples
+    start: 0.4            # random start at nu = 0.4
+    strain: 1.0e-2        # largest linear strain per stage
+    fine: 0.5             # smallest strain per stage x kappa
+    relax: 5              # relaxation cycle (t_c)
+    cycles: 20            # most cycles per stage
+    stop: 2.0             # up to p = 2 sigma_yy
+    max_stages: 3000      # give up (error) after this many stages
+  rcp:
+    samples: 2            # independent samples
+    grains: 40            # grains per sample
+  inertial_numbers: [0.2, 0.05]   # nominal I
+  strain: 0.5             # shear strain per run
+  min_time: 5             # at least 5 tau
+  samples: 40             # series samples per run
+  snapshots: 6            # snapshots per run
+  probe:                  # stability: one parameter varied at a time from the values above
+    inertial_number: 0.1  # nominal I of the probes
+    strain: 0.3           # strain per probe
+    kappas: [1.0e+2, 1.0e+3]
+    n_cs: [2]             # refused by the engine
+    restitutions: [0.2]

@@ -7,5 +7,23 @@ PS_VELOCITIES = [f"{v:g}" for v in PS["velocities"]]
 FIGURES = [f"results/figures/{name}.png" for name in ["s1_fig13_mu_I"]] if PS["enabled"] else []
 TABLES = []
 
+IS = config["inertial_shear"]
+IS_INERTIAL = [f"{v:g}" for v in IS["inertial_numbers"]]
+IS_REF = {"kappa": IS["contact"]["kappa"], "nc": IS["integration"]["n_c"], "e": IS["contact"]["restitution"]}
+IS_PROBES = sorted({f"k{k:g}_n{n:g}_e{e:g}" for k, n, e in
+                    [(k, IS_REF["nc"], IS_REF["e"]) for k in IS["probe"]["kappas"]]
+                    + [(IS_REF["kappa"], n, IS_REF["e"]) for n in IS["probe"]["n_cs"]]
+                    + [(IS_REF["kappa"], IS_REF["nc"], e) for e in IS["probe"]["restitutions"] + [IS_REF["e"]]]})
+S2_FIGURES = ["s2_fig02_velocity", "s2_fig03_delta", "s2_fig04_mu_I", "s2_fig05_nu_I", "s2_fig06_network",
+              "s2_fig07_connectivity", "s2_fig09_polar", "s2_fig10_mu_anisotropy", "s2_fig11_anisotropy",
+              "s2_cost_accuracy", "s2_stability"]
+if IS["enabled"]:
+    FIGURES += [f"results/figures/{name}.png" for name in S2_FIGURES]
+    TABLES += ["results/tables/s2_vs_paper.csv", "results/tables/s2_table1_angles.csv"]
+
 wildcard_constraints:
     velocity=r"[0-9.]+",
+    inertial=r"[0-9.e+-]+",
+    kappa=r"[0-9.e+-]+",
+    nc=r"[0-9.e+-]+",
+    e=r"[0-9.e+-]+",

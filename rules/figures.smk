@@ -20,3 +20,147 @@ rule s1_fig13_mu_I:
         runtime=5,
     script:
         "scripts/rule.py"
+
+
+# S2 (seed 004): every figure reads the steady table, fits, runs or probes of the inertial-shear study.
+S2_TABLE = "results/fits/inertial_shear/steady.csv"
+S2_FITS = "results/fits/inertial_shear/fits.json"
+S2_RUNS = expand("results/runs/inertial_shear/I{inertial}.h5", inertial=IS_INERTIAL)
+S2_CATEGORY = "S2 inertial shear of frictionless disks (seed 004)"
+
+
+def s2_figure(name):
+    """The png (with its caption, for the report) and pdf outputs of S2 figure ``name``."""
+    return dict(figure=report(f"results/figures/{name}.png", caption=f"captions/{name}.rst", category=S2_CATEGORY),
+                pdf=f"results/figures/{name}.pdf")
+
+
+rule s2_fig02_velocity:
+    input:
+        fields=expand("results/fields/inertial_shear/I{inertial}.h5", inertial=IS_INERTIAL),
+        table=S2_TABLE,
+    output:
+        **s2_figure("s2_fig02_velocity"),
+    log:
+        "results/logs/figures/s2_fig02_velocity.log",
+    script:
+        "scripts/rule.py"
+
+
+rule s2_fig03_delta:
+    input:
+        table=S2_TABLE,
+        angles="results/tables/s2_table1_angles.csv",
+    output:
+        **s2_figure("s2_fig03_delta"),
+    log:
+        "results/logs/figures/s2_fig03_delta.log",
+    script:
+        "scripts/rule.py"
+
+
+rule s2_fig04_mu_I:
+    input:
+        table=S2_TABLE,
+        fits=S2_FITS,
+    output:
+        **s2_figure("s2_fig04_mu_I"),
+    log:
+        "results/logs/figures/s2_fig04_mu_I.log",
+    script:
+        "scripts/rule.py"
+
+
+rule s2_fig05_nu_I:
+    input:
+        table=S2_TABLE,
+        fits=S2_FITS,
+        rcp="results/packings/inertial_shear_rcp.json",
+    output:
+        **s2_figure("s2_fig05_nu_I"),
+    log:
+        "results/logs/figures/s2_fig05_nu_I.log",
+    script:
+        "scripts/rule.py"
+
+
+rule s2_fig06_network:
+    input:
+        runs=S2_RUNS,
+    output:
+        **s2_figure("s2_fig06_network"),
+    log:
+        "results/logs/figures/s2_fig06_network.log",
+    script:
+        "scripts/rule.py"
+
+
+rule s2_fig07_connectivity:
+    input:
+        table=S2_TABLE,
+    output:
+        **s2_figure("s2_fig07_connectivity"),
+    log:
+        "results/logs/figures/s2_fig07_connectivity.log",
+    script:
+        "scripts/rule.py"
+
+
+rule s2_fig09_polar:
+    input:
+        runs=S2_RUNS,
+    output:
+        **s2_figure("s2_fig09_polar"),
+    params:
+        scene=stage_params(config, "inertial_shear", "fields"),
+    log:
+        "results/logs/figures/s2_fig09_polar.log",
+    script:
+        "scripts/rule.py"
+
+
+rule s2_fig10_mu_anisotropy:
+    input:
+        table=S2_TABLE,
+    output:
+        **s2_figure("s2_fig10_mu_anisotropy"),
+    log:
+        "results/logs/figures/s2_fig10_mu_anisotropy.log",
+    script:
+        "scripts/rule.py"
+
+
+rule s2_fig11_anisotropy:
+    input:
+        table=S2_TABLE,
+    output:
+        **s2_figure("s2_fig11_anisotropy"),
+    log:
+        "results/logs/figures/s2_fig11_anisotropy.log",
+    script:
+        "scripts/rule.py"
+
+
+rule s2_cost_accuracy:
+    input:
+        table=S2_TABLE,
+        perf=expand("results/runs/inertial_shear/I{inertial}.perf.json", inertial=IS_INERTIAL),
+    output:
+        **s2_figure("s2_cost_accuracy"),
+    log:
+        "results/logs/figures/s2_cost_accuracy.log",
+    script:
+        "scripts/rule.py"
+
+
+rule s2_stability:
+    input:
+        probes=expand("results/runs/inertial_shear/probes/{name}.json", name=IS_PROBES),
+    output:
+        **s2_figure("s2_stability"),
+    params:
+        scene=stage_params(config, "inertial_shear", "compare"),
+    log:
+        "results/logs/figures/s2_stability.log",
+    script:
+        "scripts/rule.py"

@@ -18,3 +18,43 @@ rule plane_shear_rheology:
         runtime=10,
     script:
         "scripts/rule.py"
+
+
+rule inertial_shear_steady:
+    input:
+        fields=expand("results/fields/inertial_shear/I{inertial}.h5", inertial=IS_INERTIAL),
+        runs=expand("results/runs/inertial_shear/I{inertial}.h5", inertial=IS_INERTIAL),
+    output:
+        table="results/fits/inertial_shear/steady.csv",
+        fits="results/fits/inertial_shear/fits.json",
+        angles="results/tables/s2_table1_angles.csv",
+    params:
+        scene=stage_params(config, "inertial_shear", "steady"),
+    log:
+        "results/logs/fits/inertial_shear/steady.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "scripts/rule.py"
+
+
+rule inertial_shear_compare:
+    input:
+        table="results/fits/inertial_shear/steady.csv",
+        fits="results/fits/inertial_shear/fits.json",
+        rcp="results/packings/inertial_shear_rcp.json",
+        probes=expand("results/runs/inertial_shear/probes/{name}.json", name=IS_PROBES),
+    output:
+        table="results/tables/s2_vs_paper.csv",
+    params:
+        scene=stage_params(config, "inertial_shear", "compare"),
+    log:
+        "results/logs/fits/inertial_shear/compare.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "scripts/rule.py"

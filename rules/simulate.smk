@@ -19,3 +19,43 @@ rule plane_shear_run:
         runtime=240,
     script:
         "scripts/rule.py"
+
+
+rule inertial_shear_run:
+    input:
+        packing="results/packings/inertial_shear.h5",
+    output:
+        run="results/runs/inertial_shear/I{inertial}.h5",
+        perf="results/runs/inertial_shear/I{inertial}.perf.json",
+    params:
+        scene=stage_params(config, "inertial_shear", "run"),
+    log:
+        "results/logs/runs/inertial_shear/I{inertial}.log",
+    benchmark:
+        "results/benchmarks/runs/inertial_shear/I{inertial}.tsv"
+    threads: config["threads"]
+    resources:
+        mem_mb=4000,
+        runtime=240,
+    script:
+        "scripts/rule.py"
+
+
+rule inertial_shear_probe:
+    input:
+        packing="results/packings/inertial_shear.h5",
+    output:
+        probe="results/runs/inertial_shear/probes/k{kappa}_n{nc}_e{e}.json",
+        perf="results/runs/inertial_shear/probes/k{kappa}_n{nc}_e{e}.perf.json",
+    params:
+        scene=stage_params(config, "inertial_shear", "probe"),
+    log:
+        "results/logs/runs/inertial_shear/probes/k{kappa}_n{nc}_e{e}.log",
+    benchmark:
+        "results/benchmarks/runs/inertial_shear/probes/k{kappa}_n{nc}_e{e}.tsv"
+    threads: config["threads"]
+    resources:
+        mem_mb=2000,
+        runtime=120,
+    script:
+        "scripts/rule.py"

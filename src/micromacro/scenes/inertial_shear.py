@@ -33,7 +33,7 @@ Model choices, and why:
   the engine refuses (:class:`micromacro.dem.StabilityError`).
 
 Packing protocol (:func:`make_packing`): grains placed at random without
-overlap in a doubly periodic box at solid fraction ``compression.start``,
+overlap in a doubly periodic box at solid fraction ``opts["start"]``,
 compressed isotropically without friction (affine box shrink between short
 relaxations from rest, :func:`compress_isotropic`) to ≈ σ_yy; the bottom and
 top 3 d of the box are then glued into the two walls and y is made
@@ -157,17 +157,20 @@ class InertialShear:
     n_c: float
     skin: float
     max_overlap: float
-    compression: dict
 
     @classmethod
     def from_config(cls, cfg, **override):
-        """Scene from the validated ``inertial_shear`` section (lengths in d); ``override`` replaces fields."""
+        """Scene from (a stage's part of) the validated ``inertial_shear`` section, lengths in d.
+
+        The cell's keys (``width``, ``height``, ``wall_thickness``) may be absent
+        (the RCP stage needs none; they are then NaN); ``override`` replaces fields.
+        """
         g, c, i = cfg["grains"], cfg["contact"], cfg["integration"]
         d = g["diameter"]
-        values = dict(d=d, size_ratio=g["size_ratio"], density=g["density"], width=cfg["width"] * d,
-                      height=cfg["height"] * d, wall_thickness=cfg["wall_thickness"] * d, pressure=cfg["pressure"],
-                      kappa=c["kappa"], restitution=c["restitution"], n_c=i["n_c"], skin=i["skin"] * d,
-                      max_overlap=i["max_overlap"], compression=dict(cfg["compression"]))
+        values = dict(d=d, size_ratio=g["size_ratio"], density=g["density"], width=cfg.get("width", np.nan) * d,
+                      height=cfg.get("height", np.nan) * d, wall_thickness=cfg.get("wall_thickness", np.nan) * d,
+                      pressure=cfg["pressure"], kappa=c["kappa"], restitution=c["restitution"], n_c=i["n_c"],
+                      skin=i["skin"] * d, max_overlap=i["max_overlap"])
         values.update(override)
         return cls(**values)
 
@@ -202,13 +205,12 @@ def _periodic_sim(scene, x, radius, length, model=None):
                       max_overlap=scene.max_overlap)
 
 
-def _relax(scene, x, radius, length, model):
-    """Relax from rest at fixed box: cycles of ``compression.relax`` t_c, each restarted from rest (a quench),
-    until p changes by less than 1 % of σ_yy between cycles (at most ``compression.cycles``).
+def _relax(scene, x, radius, length, model, opts):
+    """Relax from rest at fixed box: cycles of ``opts["relax"]`` t_c, each restarted from rest (a quench),
+    until p changes by less than 1 % of σ_yy between cycles (at most ``opts["cycles"]``).
 
     Returns positions, the contact pressure p = tr σ/2 (Pa) and the steps taken.
     """
-    opts = scene.compression
     n_steps = int(np.ceil(opts["relax"] * scene.n_c))
     p_old, steps = np.inf, 0
     for _ in range(int(opts["cycles"])):
@@ -223,19 +225,19 @@ def _relax(scene, x, radius, length, model):
     return x, p, steps
 
 
-def compress_isotropic(scene, radius, length, rng, progress=lambda record: None):
+def compress_isotropic(scene, radius, length, rng, opts, progress=lambda record: None):
     """Frictionless isotropic compression of disks in a doubly periodic box (rigid-limit RCP protocol).
 
     Grains start at random (:func:`random_placement`) at solid fraction
-    ``compression.start``. Each stage shrinks the box and the positions
+    ``opts["start"]``. Each stage shrinks the box and the positions
     affinely by a linear strain ε and relaxes the grains from rest
     (:func:`_relax`; restitution e damps the contacts, restarts from rest
     quench the kinetic energy). Approach to jamming (O'Hern et al.'s
     bisection): a stage whose relaxed pressure exceeds 0.1 σ_yy is undone and
-    ε halved, down to ε = ``compression.fine``/κ; from there every stage is
-    kept (and ε doubled again, up to ``compression.strain``, after a stage
+    ε halved, down to ε = ``opts["fine"]``/κ; from there every stage is
+    kept (and ε doubled again, up to ``opts["strain"]``, after a stage
     that relaxed to p < 0.05 σ_yy), p rising by a fraction of σ_yy per stage, up to
-    ``compression.stop`` · σ_yy. Near jamming p ≈ B (ν − ν_J) with a bulk
+    ``opts["stop"]`` · σ_yy. Near jamming p ≈ B (ν − ν_J) with a bulk
     modulus B ∝ k_n, so the jammed records give ν_J (the rigid-grain random
     close packing, p → 0) and ν(σ_yy) (:func:`rcp_from_records`).
 
@@ -244,8 +246,11 @@ def compress_isotropic(scene, radius, length, rng, progress=lambda record: None)
     scene : InertialShear
     radius : ndarray [n]
     length : ndarray [2]
-        Box lengths at ``compression.start`` (m).
+        Box lengths at ``opts["start"]`` (m).
     rng : numpy.random.Generator
+    opts : dict
+        The ``compression`` config section (``start``, ``strain``, ``fine``,
+        ``relax``, ``cycles``, ``stop``, ``max_stages``).
     progress : callable
         Called with each kept stage's record.
 
@@ -258,7 +263,6 @@ def compress_isotropic(scene, radius, length, rng, progress=lambda record: None)
     records : list of dict
         Per kept stage ``nu``, ``p`` (Pa), ``steps`` (cumulative, undone stages included).
     """
-    opts = scene.compression
     length = np.asarray(length, dtype=float).copy()
     x = random_placement(radius, length, rng)
     area = grain_area(radius).sum()
@@ -266,7 +270,7 @@ def compress_isotropic(scene, radius, length, rng, progress=lambda record: None)
     records, steps, strain, fine = [], 0, opts["strain"], opts["fine"] / scene.kappa
     for _ in range(int(opts["max_stages"])):
         factor = np.exp(-strain)
-        x_new, p, n = _relax(scene, x * factor, radius, length * factor, model)
+        x_new, p, n = _relax(scene, x * factor, radius, length * factor, model, opts)
         steps += n
         if p > 0.1 * scene.pressure and strain > fine:
             strain = max(strain / 2, fine)
@@ -312,7 +316,7 @@ def rcp_from_records(records, pressure):
             "bulk_modulus": float(1.0 / slope) if slope > 0 else float("inf")}
 
 
-def measure_rcp(scene, n_grains, rng, progress=lambda record: None):
+def measure_rcp(scene, n_grains, rng, opts, progress=lambda record: None):
     """Random close packing fraction of the size law: one doubly periodic sample of ``n_grains``.
 
     Returns
@@ -321,8 +325,8 @@ def measure_rcp(scene, n_grains, rng, progress=lambda record: None):
         :func:`rcp_from_records` of the sample, plus ``steps`` and ``records``.
     """
     radius = scene.size_law().draw(rng, n_grains) / 2
-    side = np.sqrt(grain_area(radius).sum() / scene.compression["start"])
-    _, _, records = compress_isotropic(scene, radius, np.array([side, side]), rng, progress)
+    side = np.sqrt(grain_area(radius).sum() / opts["start"])
+    _, _, records = compress_isotropic(scene, radius, np.array([side, side]), rng, opts, progress)
     return dict(rcp_from_records(records, scene.pressure), steps=records[-1]["steps"], records=records)
 
 
@@ -394,3 +398,250 @@ def series_sample(sim, gap0):
     return {"t": m["t"], "gap": gap0 + disp[packing.TOP][1] - disp[packing.BOTTOM][1],
             "sigma_yy": force[1] / width, "sigma_xy": -force[0] / width, "z": m["n_contacts"] / sim.n,
             "kinetic_energy": m["kinetic_energy"], "stress": m["stress"]}
+
+
+# --------------------------------------------------------------------- analysis
+def _sem(values):
+    """Mean and standard error of the mean of independent samples (NaN error for fewer than 2)."""
+    values = np.asarray(values, dtype=float)
+    err = values.std(ddof=1, axis=0) / np.sqrt(len(values)) if len(values) > 1 else np.full(values.shape[1:], np.nan)
+    return values.mean(axis=0), err
+
+
+def theta1_eq7(mu, delta):
+    """Major principal direction θ₁ = π − atan[(sqrt(tan²φ + Δ²) − Δ)/tan φ] (rad; seed 004 eq. 7), tan φ = μ."""
+    return np.pi - np.arctan((np.sqrt(mu**2 + delta**2) - delta) / mu)
+
+
+def theta1_mohr_coulomb(mu):
+    """θ₁ of a Mohr–Coulomb material, 3π/4 + φ/2 with φ = atan μ (rad; seed 004 below eq. 8)."""
+    return 0.75 * np.pi + 0.5 * np.arctan(mu)
+
+
+def microstructure(snapshot, max_c=6):
+    """Network and fabric descriptors of one snapshot (seed 004 §4.1–4.2).
+
+    Returns
+    -------
+    dict
+        ``P0`` … ``P{max_c}`` (fraction of free grains with exactly c contacts;
+        rattlers = grains without contact, as in fig. 6–7; c > max_c counted in
+        the last), ``z`` = Σ c P_c, ``z_star`` = z/(1 − P₀); ``z_star_backbone``:
+        z* of the stable backbone (grains with fewer than 3 contacts removed
+        iteratively, :func:`micromacro.micro.rattlers`); ``a_c``, ``theta_c``,
+        ``a_n``, ``theta_n`` (eq. 12, tensor method, grain–grain contacts; rad) and
+        ``mu_harmonic`` = ½(a_c |sin 2θ_c| + a_n |sin 2θ_n|) (eq. 15).
+    """
+    from ..micro import anisotropy_tensor, coordination, friction_estimates
+
+    net = coordination(snapshot, rule="no_contact")
+    backbone = coordination(snapshot, rule="iterative")
+    P = np.zeros(max_c + 1)
+    P[:min(len(net.P), max_c + 1)] = net.P[:max_c + 1]
+    P[max_c] += net.P[max_c + 1:].sum()
+    aniso = anisotropy_tensor(snapshot)
+    row = {f"P{c}": P[c] for c in range(max_c + 1)}
+    row.update(z=net.z, z_star=net.z_star, z_star_backbone=backbone.z_star, a_c=aniso.a_c, theta_c=aniso.theta_c,
+               a_n=aniso.a_n, theta_n=aniso.theta_n, mu_harmonic=friction_estimates(aniso)["mu_harmonic"])
+    return row
+
+
+def steady_state(fields, bulk, snapshots, scene):
+    """Steady-state rheology and microstructure of one run (seed 004 §3–4).
+
+    Parameters
+    ----------
+    fields : micromacro.cg.Fields
+        Time-averaged profile across the gap over the steady window, with block errors.
+    bulk : bool [g]
+        Profile points of the bulk (away from the walls).
+    snapshots : list of Snapshot
+        The window's snapshots.
+    scene : InertialShear
+
+    Returns
+    -------
+    dict
+        ``gamma_dot`` (1/s: slope of the bulk vₓ(y), least squares) and
+        ``I`` = γ̇ d/sqrt(σ_yy/ρ) (eq. 1); from the bulk-averaged stress
+        (contact + kinetic, eq. 2): ``sigma_yy`` (Pa), ``mu`` = |σ_xy|/σ_yy
+        (eq. 3), ``sin_phi_star`` = q/p (eq. 4), ``delta`` (eq. 5),
+        ``theta_1`` (major principal direction, rad), ``theta_1_eq7``
+        (eq. 7 from μ and Δ), ``theta_1_mc`` (Mohr–Coulomb); ``nu`` (bulk solid
+        fraction); each with ``*_err`` (block errors of the profile averaged
+        over the bulk, propagated to first order; snapshot-to-snapshot
+        standard errors for the microstructure); the means of
+        :func:`microstructure` over the snapshots.
+    """
+    from ..micro import stress_analysis
+
+    y = fields.grid["y"][bulk]
+    vx = fields.data["velocity"][bulk, 0]
+    slope, _ = np.polyfit(y, vx, 1)
+    sigma = fields.data["stress"][bulk].mean(axis=0)
+    sigma_err = fields.errors["stress"][bulk].mean(axis=0) if "stress" in fields.errors else np.full((2, 2), np.nan)
+    s = stress_analysis(sigma)
+    syy, sxy, sxx = sigma[1, 1], 0.5 * (sigma[0, 1] + sigma[1, 0]), sigma[0, 0]
+    e_yy, e_xy, e_xx = sigma_err[1, 1], 0.5 * (sigma_err[0, 1] + sigma_err[1, 0]), sigma_err[0, 0]
+    mu, delta = float(s.mu), float(s.delta)
+    row = {"gamma_dot": slope, "I": slope * scene.d / np.sqrt(syy / scene.density), "sigma_yy": syy,
+           "mu": mu, "mu_err": mu * np.hypot(e_xy / sxy, e_yy / syy),
+           "sin_phi_star": float(s.sin_phi_star), "delta": delta,
+           "delta_err": np.hypot(e_xx, sxx * e_yy / syy) / (2 * syy),
+           "theta_1": float(s.theta_sigma), "theta_1_eq7": float(theta1_eq7(mu, delta)),
+           "theta_1_mc": float(theta1_mohr_coulomb(mu))}
+    # sin φ* = sqrt(μ² + Δ²)/(1 + Δ) (eq. 8): its error from those of μ and Δ
+    r = np.hypot(mu, delta)
+    dmu, ddelta = mu / (r * (1 + delta)), (delta / r - r / (1 + delta)) / (1 + delta)
+    row["sin_phi_star_err"] = np.hypot(dmu * row["mu_err"], ddelta * row["delta_err"])
+    nu = fields.data["volume_fraction"][bulk]
+    row["nu"] = float(nu.mean())
+    row["nu_err"] = float(fields.errors["volume_fraction"][bulk].mean()) if "volume_fraction" in fields.errors else np.nan
+    micro = [microstructure(snap) for snap in snapshots]
+    for key in micro[0]:
+        row[key], row[key + "_err"] = (float(v) for v in _sem([m[key] for m in micro]))
+    return row
+
+
+def probe_summary(series, snapshots, steady_from):
+    """Steady μ, ν, z* of a stability probe from its series and snapshots.
+
+    ``mu`` = ⟨σ_xy⟩/⟨σ_yy⟩ at the top wall over the steady window
+    (t ≥ ``steady_from`` · t_end; block error of the ratio of the series);
+    ``nu``: solid fraction between the walls (:func:`micromacro.packing.solid_fraction`)
+    and ``z_star`` (:func:`microstructure`), means and standard errors over the window's snapshots.
+    """
+    from .plane_shear import _block_error
+
+    t = np.asarray(series["t"])
+    window = t >= steady_from * t[-1]
+    sxy, syy = np.asarray(series["sigma_xy"])[window], np.asarray(series["sigma_yy"])[window]
+    snaps = [s for s in snapshots if s.t >= steady_from * t[-1]]
+    nu, nu_err = _sem([packing.solid_fraction(s) for s in snaps])
+    z, z_err = _sem([microstructure(s)["z_star"] for s in snaps])
+    return {"mu": float(sxy.mean() / syy.mean()), "mu_err": float(_block_error(sxy / syy.mean())),
+            "nu": float(nu), "nu_err": float(nu_err), "z_star": float(z), "z_star_err": float(z_err)}
+
+
+#: Table 1 of seed 004 for disks (I; φ, φ*, θ₁ by eq. 7 and Mohr–Coulomb's θ₁ in degrees; Δ).
+PAPER_TABLE1 = [{"I": 6.2e-6, "phi": 5.7, "phi_star": 5.7, "delta": 0.02, "theta_1_eq7": 140.7, "theta_1_mc": 137.9},
+                {"I": 0.19, "phi": 17.1, "phi_star": 17.7, "delta": 0.095, "theta_1_eq7": 143.3, "theta_1_mc": 143.9}]
+
+
+def table1(table):
+    """Seed 004 table 1 for the smallest and largest I of ``table`` (:func:`steady_state` rows), beside the paper's.
+
+    Angles in degrees: φ = atan μ (eq. 3), φ* = asin(q/p) (eq. 4), θ₁ measured
+    (major principal direction of the bulk stress), by eq. 7 and by
+    Mohr–Coulomb (3π/4 + φ/2); Δ (eq. 5).
+    """
+    import pandas as pd
+
+    rows = []
+    for (_, r), paper in zip(table.sort_values("I").iloc[[0, -1]].iterrows(), PAPER_TABLE1):
+        rows.append({"source": "measured", "I": r["I"], "phi": np.degrees(np.arctan(r["mu"])),
+                     "phi_err": np.degrees(r["mu_err"] / (1 + r["mu"] ** 2)),
+                     "phi_star": np.degrees(np.arcsin(r["sin_phi_star"])), "delta": r["delta"],
+                     "delta_err": r["delta_err"], "theta_1": np.degrees(r["theta_1"]),
+                     "theta_1_eq7": np.degrees(r["theta_1_eq7"]), "theta_1_mc": np.degrees(r["theta_1_mc"])})
+        rows.append({"source": "seed 004", **paper})
+    return pd.DataFrame(rows)
+
+
+def _fit_value(report, name):
+    p = report["params"][name]
+    return p["value"], p["stderr"] if p["stderr"] is not None else np.nan
+
+
+def compare_with_paper(table, fits, rcp, probes, reference):
+    """Rows ``quantity, paper, measured, uncertainty, bound, ok`` for every number seed 004 reports for disks.
+
+    ``ok`` when |measured − paper| ≤ max(bound, 2 · uncertainty) (uncertainty:
+    one standard error; NaN when not estimable, then the bound alone decides).
+    Bounds: the issue's (μ₀ ± 0.01, ν₀ ± 0.005, α ± 0.1, z* ± 0.1), else
+    stated per row. Quantities the paper gives at an I this study does not
+    reach are compared at the nearest I reached (named in the quantity).
+    ``reference``: the study's ``kappa``, ``n_c`` and ``restitution``, whose
+    probe the other probes are compared with (:func:`_probe_rows`).
+    """
+    import pandas as pd
+
+    t = table.sort_values("I")
+    low, high = t.iloc[0], t.iloc[-1]
+    mu0, mu0_e = _fit_value(fits["mu"], "mu0")
+    alpha, alpha_e = _fit_value(fits["mu"], "alpha")
+    a, a_e = _fit_value(fits["mu"], "a")
+    sp0, sp0_e = _fit_value(fits["sin_phi_star"], "mu0")
+    nu0, nu0_e = _fit_value(fits["nu"], "nu0")
+    beta, beta_e = _fit_value(fits["nu"], "beta")
+    b, b_e = _fit_value(fits["nu"], "b")
+    rcp_e = rcp["nu_p_err"] if rcp["nu_p_err"] is not None else np.nan
+    harmonic = np.abs(t["mu"] - t["mu_harmonic"]) / t["mu"]
+    worst = harmonic.idxmax()
+    rows = [
+        ("mu0 (eq. 10 fit)", 0.100, mu0, mu0_e, 0.01),
+        ("alpha (eq. 10 fit)", 0.52, alpha, alpha_e, 0.1),
+        ("a (eq. 10 fit)", 0.54, a, a_e, 0.15),
+        ("sin phi*_0 (eq. 10 law fitted to sin phi*)", 0.099, sp0, sp0_e, 0.01),
+        ("nu0 (eq. 11 fit)", 0.8425, nu0, nu0_e, 0.005),
+        ("b (eq. 11 fit)", 0.19, b, b_e, 0.05),
+        ("beta (eq. 11 fit)", 0.71, beta, beta_e, 0.15),
+        ("nu_RCP (isotropic frictionless compression at sigma_yy)", 0.8425, rcp["nu_p"], rcp_e, 0.005),
+        ("nu0 - nu_RCP (no dilatancy)", 0.0, nu0 - rcp["nu_p"], np.hypot(nu0_e, rcp_e), 0.005),
+        (f"z* at the lowest I = {low['I']:.3g} (isostatic)", 4.0, low["z_star"], low["z_star_err"], 0.1),
+        (f"Delta at I = {high['I']:.3g} (paper: I = 0.19)", 0.095, high["delta"], high["delta_err"], 0.03),
+        (f"phi = atan mu at I = {high['I']:.3g} (deg; paper: I = 0.19)", 17.1, np.degrees(np.arctan(high["mu"])),
+         np.degrees(high["mu_err"] / (1 + high["mu"] ** 2)), 1.5),
+        (f"theta_1 at I = {high['I']:.3g} (deg; paper: eq. 7 at I = 0.19)", 143.3, np.degrees(high["theta_1"]),
+         np.nan, 3.0),
+        (f"theta_c at I = {high['I']:.3g} (deg; paper: large I)", 145.2, np.degrees(high["theta_c"]),
+         np.degrees(high["theta_c_err"]), 5.0),
+        (f"theta_c at I = {low['I']:.3g} (deg; paper: small I)", 136.0, np.degrees(low["theta_c"]),
+         np.degrees(low["theta_c_err"]), 5.0),
+        (f"|mu - mu_harmonic|/mu, worst I = {t.loc[worst, 'I']:.3g} (eq. 15 holds)", 0.0, harmonic[worst], np.nan,
+         0.15),
+    ]
+    rows += _probe_rows(probes, reference)
+    out = pd.DataFrame(rows, columns=["quantity", "paper", "measured", "uncertainty", "bound"])
+    tol = np.maximum(out["bound"], 2 * out["uncertainty"].fillna(0.0))
+    out["ok"] = np.abs(out["measured"] - out["paper"]) <= tol
+    return out
+
+
+def _probe_rows(probes, reference):
+    """Rigid-limit, time-step and restitution checks: differences between a probe and the reference probe
+    (the study's κ, n_c, e) that the paper's model (rigid grains, e = 0, exact dynamics) says vanish, for the
+    probes that vary one of them towards that model (stiffer κ, smaller dt) or e at either side."""
+    ok = [p for p in probes if p["status"] == "ok"]
+    keys = ("kappa", "n_c", "restitution")
+    ref = next((p for p in ok if all(p[k] == reference[k] for k in keys)), None)
+    if ref is None:
+        return []
+    rows = []
+    for p in ok:
+        varied = [k for k in keys if p[k] != ref[k]]
+        if len(varied) != 1 or (varied[0] in ("kappa", "n_c") and p[varied[0]] < ref[varied[0]]):
+            continue
+        key = varied[0]
+        for name, bound in (("mu", 0.01), ("nu", 0.002)):
+            rows.append((f"{name}({key} = {p[key]:g}) - {name}({key} = {ref[key]:g}) at I = {p['inertial_number']:g}",
+                         0.0, p[name] - ref[name], np.hypot(p[name + "_err"], ref[name + "_err"]), bound))
+    return rows
+
+
+def polar_histograms(snapshots, n_bins=36):
+    """Contact-direction density P(θ) (1/rad, over the full circle) and mean normal force f_n(θ) (N/m) on
+    [0, π), pooled over the grain–grain contacts of ``snapshots`` (:func:`micromacro.micro.anisotropy_histogram`).
+
+    Returns
+    -------
+    theta, density, f_n : ndarray [n_bins]
+        Bin centres (rad), P(θ), f_n(θ) (NaN in empty bins).
+    """
+    from ..micro import anisotropy_histogram, select_contacts
+
+    contacts = [select_contacts(s) for s in snapshots]
+    normals = np.concatenate([c.normal for c in contacts])
+    forces = np.concatenate([c.force for c in contacts])
+    hist = anisotropy_histogram(normals, forces, n_bins=n_bins).histograms
+    return hist["theta"], hist["P"], hist["f_n"]

@@ -1,0 +1,403 @@
+"""Figures of scene S2 (seed 004, inertial shear of frictionless disks), named after the paper's.
+
+Each function reads artifacts (the steady table, fit reports, the RCP record,
+probe records, fields and runs) and draws; none simulates. The paper's numbers
+(seed 004, disks) are drawn as comparison only: dotted curves or open symbols.
+"""
+import json
+
+import numpy as np
+import pandas as pd
+
+from ..fits import fit, get_law
+from .style import fit_label, fit_linestyle, new_figure, note_unreliable, save
+
+#: Seed 004's fits for disks (eqs. 10–11) and its RCP value.
+PAPER_MU = {"mu0": 0.100, "a": 0.54, "alpha": 0.52}
+PAPER_NU = {"nu0": 0.8425, "b": 0.19, "beta": 0.71}
+PAPER_RCP = (0.8425, 0.0008)
+PAPER_STYLE = dict(color="0.45", ls=":", lw=1)
+
+
+def _read_fits(path):
+    with open(path) as fh:
+        return json.load(fh)["fits"]
+
+
+def _values(report):
+    return {name: p["value"] for name, p in report["params"].items()}
+
+
+def _i_grid(table):
+    return np.logspace(np.log10(table["I"].min() / 3), np.log10(max(0.3, table["I"].max() * 1.3)), 200)
+
+
+def _log_i(ax):
+    ax.set_xscale("log")
+    ax.set_xlabel("inertial number $I$")
+
+
+def fig02_velocity(fields_paths, table_path, out_path):
+    """Time-averaged vₓ(y)/v_wall across the gap at the smallest and largest I (fig. 2); homogeneity check.
+
+    The dashed line is the homogeneous profile; the legend gives the bulk
+    shear rate relative to the nominal v_wall/H.
+    """
+    from ..cg import fields_from_h5
+    import h5py
+
+    table = pd.read_csv(table_path).sort_values("I_nominal")
+    fig, axes = new_figure(1, 1, width=3.6, height=3.2)
+    ax = axes[0, 0]
+    chosen = {table["I_nominal"].iloc[0], table["I_nominal"].iloc[-1]}
+    for path in fields_paths:
+        with h5py.File(path, "r") as h5:
+            fields = fields_from_h5(h5["profile"])
+        y, vx = fields.grid["y"], fields.data["velocity"][:, 0]
+        v_wall, h = vx[-1], y[-1] - y[0]
+        row = table.iloc[np.argmin(np.abs(np.log(table["I_nominal"]) - np.log(_nominal(path))))]
+        if row["I_nominal"] not in chosen:
+            continue
+        ratio = row["gamma_dot"] * h / v_wall
+        ax.plot(vx / v_wall, (y - y[0]) / h, "-", lw=1.2,
+                label=f"$I$ = {row['I']:.3g}: bulk $\\dot\\gamma H/v_x$ = {ratio:.2f}")
+    ax.plot([0, 1], [0, 1], "k--", lw=0.8, label="homogeneous")
+    ax.set_xlabel("$v_x / v_{wall}$")
+    ax.set_ylabel("$y / H$")
+    ax.set_xlim(-0.05, 1.05)
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=6, loc="upper left")
+    ax.set_title("S2 velocity profiles (seed 004 fig. 2)", fontsize=8)
+    save(fig, out_path)
+
+
+def _nominal(path):
+    """Nominal I of a fields or run file named ``.../I<value>.h5``."""
+    return float(str(path).rsplit("/I", 1)[1][:-3])
+
+
+def fig03_delta(table_path, angles_path, out_path):
+    """Normal-stress difference Δ against I (fig. 3) and θ₁ measured, by eq. 7 and by Mohr–Coulomb (table 1)."""
+    table = pd.read_csv(table_path)
+    angles = pd.read_csv(angles_path)
+    fig, axes = new_figure(1, 2, width=3.4, height=2.9)
+    ax = axes[0, 0]
+    ax.errorbar(table["I"], table["delta"], yerr=table["delta_err"], fmt="o", color="C3", capsize=2,
+                label="this study")
+    paper = angles[angles["source"] == "seed 004"]
+    ax.plot(paper["I"], paper["delta"], "s", mfc="none", color="0.4", label="seed 004 (table 1)")
+    ax.axhline(0, color="k", lw=0.5)
+    _log_i(ax)
+    ax.set_ylabel(r"$\Delta = (\sigma_{xx}-\sigma_{yy})/2\sigma_{yy}$")
+    ax.legend(fontsize=6)
+    ax = axes[0, 1]
+    ax.plot(table["I"], np.degrees(table["theta_1"]), "o", color="C0", label=r"$\theta_1$ (eigenvector)")
+    ax.plot(table["I"], np.degrees(table["theta_1_eq7"]), "+", color="k", label=r"$\theta_1$ (eq. 7)")
+    ax.plot(table["I"], np.degrees(table["theta_1_mc"]), "^", color="C2", mfc="none",
+            label=r"Mohr–Coulomb $3\pi/4+\varphi/2$")
+    ax.plot(paper["I"], paper["theta_1_eq7"], "s", mfc="none", color="0.4", label="seed 004 eq. 7")
+    ax.plot(paper["I"], paper["theta_1_mc"], "^", mfc="none", color="0.6", label="seed 004 M–C")
+    _log_i(ax)
+    ax.set_ylabel(r"$\theta_1$ (deg)")
+    ax.legend(fontsize=5.5)
+    fig.suptitle("S2 normal-stress difference and principal direction (seed 004 fig. 3, table 1)", fontsize=8)
+    save(fig, out_path)
+
+
+def fig04_mu_I(table_path, fits_path, out_path):
+    """μ = |σ_xy|/σ_yy and sin φ* = q/p against I with μ = μ₀ + a I^α fits (fig. 4), linear and log-linear."""
+    table = pd.read_csv(table_path)
+    reports = _read_fits(fits_path)
+    law = get_law("mu_power").func
+    grid = _i_grid(table)
+    fig, axes = new_figure(1, 2, width=3.4, height=2.9)
+    for ax, log in zip(axes[0], (False, True)):
+        for name, colour, label in (("mu", "C3", r"$\mu$"), ("sin_phi_star", "C0", r"$\sin\varphi^*$")):
+            rep = reports[name]
+            ax.errorbar(table["I"], table[name], yerr=table[name + "_err"], fmt="o", color=colour, capsize=2,
+                        label=label, ms=3)
+            ax.plot(grid, law(grid, **_values(rep)), fit_linestyle(rep), color=colour, lw=1,
+                    label=fit_label(rep, "fit: {mu0:.3f} + {a:.2f} $I^{{{alpha:.2f}}}$"))
+        ax.plot(grid, law(grid, **PAPER_MU), **PAPER_STYLE, label="seed 004: 0.100 + 0.54 $I^{0.52}$")
+        ax.set_ylabel("friction coefficient")
+        if log:
+            _log_i(ax)
+        else:
+            ax.set_xlabel("inertial number $I$")
+            ax.set_xlim(0, grid[-1])
+        ax.set_ylim(0, None)
+    axes[0, 0].legend(fontsize=5.5, loc="lower right")
+    fig.suptitle("S2 internal friction (seed 004 fig. 4, eq. 10)", fontsize=8)
+    note_unreliable(fig, {k: reports[k] for k in ("mu", "sin_phi_star")})
+    save(fig, out_path)
+
+
+def fig05_nu_I(table_path, fits_path, rcp_path, out_path):
+    """Solid fraction ν against I with ν = ν₀ − b I^β (fig. 5) and the measured RCP band (and the paper's)."""
+    table = pd.read_csv(table_path)
+    reports = _read_fits(fits_path)
+    with open(rcp_path) as fh:
+        rcp = json.load(fh)
+    law = get_law("nu_power").func
+    grid = _i_grid(table)
+    rep = reports["nu"]
+    fig, axes = new_figure(1, 1, width=4.0, height=3.1)
+    ax = axes[0, 0]
+    ax.errorbar(table["I"], table["nu"], yerr=table["nu_err"], fmt="o", color="C3", capsize=2, label=r"$\nu$ (bulk)")
+    ax.plot(grid, law(grid, **_values(rep)), fit_linestyle(rep), color="C3", lw=1,
+            label=fit_label(rep, r"fit: {nu0:.4f} − {b:.2f} $I^{{{beta:.2f}}}$"))
+    ax.plot(grid, law(grid, **PAPER_NU), **PAPER_STYLE, label=r"seed 004: 0.8425 − 0.19 $I^{0.71}$")
+    err = rcp["nu_p_err"] or 0.0
+    ax.axhspan(rcp["nu_p"] - err, rcp["nu_p"] + err, color="C0", alpha=0.25, lw=0,
+               label=f"RCP measured: {rcp['nu_p']:.4f} ± {err:.4f}")
+    ax.axhspan(PAPER_RCP[0] - PAPER_RCP[1], PAPER_RCP[0] + PAPER_RCP[1], color="0.5", alpha=0.3, lw=0, hatch="///",
+               label="RCP seed 004: 0.8425 ± 0.0008")
+    _log_i(ax)
+    ax.set_ylabel(r"solid fraction $\nu$")
+    ax.legend(fontsize=5.5, loc="lower left")
+    ax.set_title("S2 solid fraction (seed 004 fig. 5, eq. 11)", fontsize=8)
+    note_unreliable(fig, {"nu": rep})
+    save(fig, out_path)
+
+
+def _draw_network(ax, snap):
+    """Grains (rattlers light grey, walls yellow) and force segments centre → contact point, width ∝ f_n."""
+    from matplotlib.collections import LineCollection, PatchCollection
+    from matplotlib.patches import Circle
+
+    from ..micro import rattlers
+
+    ratt = rattlers(snap, rule="no_contact")
+    colours = np.where(snap.group >= 0, "#e8d44d", np.where(ratt, "0.85", "0.6"))
+    ax.add_collection(PatchCollection([Circle(p, r) for p, r in zip(snap.x, snap.radius)], facecolors=colours,
+                                      edgecolors="none"))
+    c = snap.contacts
+    keep = c.fn > 0
+    fn = c.fn[keep]
+    xi, xj = snap.x[c.i[keep]], snap.x[c.i[keep]] + c.branch[keep]
+    point = xi + (xj - xi) * snap.radius[c.i[keep], None] / (snap.radius[c.i[keep]] + snap.radius[c.j[keep]])[:, None]
+    segments = np.concatenate([np.stack([xi, point], 1), np.stack([xj, point], 1)])
+    widths = np.tile(2.5 * fn / fn.mean(), 2) if fn.size else []
+    ax.add_collection(LineCollection(segments, linewidths=widths, colors="C3"))
+    ax.set_xlim(snap.box_lo[0], snap.box_hi[0])
+    ax.set_ylim(snap.x[:, 1].min() - snap.radius.max(), snap.x[:, 1].max() + snap.radius.max())
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def fig06_network(run_paths, out_path):
+    """Contact networks at the smallest and largest I (fig. 6): the last snapshot of each run."""
+    from ..io import runfile
+
+    paths = sorted(run_paths, key=_nominal)
+    chosen = [paths[0], paths[-1]]
+    fig, axes = new_figure(1, 2, width=3.0, height=3.4)
+    for ax, path in zip(axes[0], chosen):
+        snap = runfile.read_snapshots(path)[-1]
+        _draw_network(ax, snap)
+        ax.set_title(f"nominal $I$ = {_nominal(path):g}", fontsize=7)
+    fig.suptitle("S2 contact networks (seed 004 fig. 6): rattlers light grey, walls yellow, red ∝ $f_n$",
+                 fontsize=7)
+    save(fig, out_path)
+
+
+def fig07_connectivity(table_path, out_path):
+    """Connectivity P_c (c = 0 … 6) and coordination z, z* = z/(1 − P₀) against I (fig. 7)."""
+    table = pd.read_csv(table_path)
+    fig, axes = new_figure(1, 2, width=3.4, height=2.9)
+    ax = axes[0, 0]
+    for c in range(7):
+        ax.errorbar(table["I"], table[f"P{c}"], yerr=table[f"P{c}_err"], fmt="o-", ms=3, lw=0.8, capsize=1.5,
+                    label=f"$P_{c}$")
+    _log_i(ax)
+    ax.set_ylabel("$P_c$")
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=5.5, ncol=2)
+    ax = axes[0, 1]
+    ax.errorbar(table["I"], table["z"], yerr=table["z_err"], fmt="o-", ms=3, capsize=2, label="$z$")
+    ax.errorbar(table["I"], table["z_star"], yerr=table["z_star_err"], fmt="s-", ms=3, capsize=2,
+                label=r"$z^* = z/(1-P_0)$")
+    ax.errorbar(table["I"], table["z_star_backbone"], yerr=table["z_star_backbone_err"], fmt="^--", ms=3, capsize=2,
+                label="$z^*$ of the stable backbone")
+    ax.axhline(4, color="k", lw=0.6, ls=":", label="isostatic 4")
+    ax.plot([6.2e-6], [3.993], "s", mfc="none", color="0.4", label="seed 004, $I$ = 6.2e-6")
+    _log_i(ax)
+    ax.set_ylabel("coordination")
+    ax.legend(fontsize=5.5)
+    fig.suptitle("S2 connectivity (seed 004 fig. 7)", fontsize=8)
+    save(fig, out_path)
+
+
+def fig09_polar(run_paths, steady_from, out_path):
+    """Polar diagrams of P(θ) and f_n(θ)/⟨f_n⟩ at the smallest and largest I with their eq. 12 fits (fig. 9).
+
+    Contacts pooled over the snapshots of the steady window (t ≥ ``steady_from`` · t_end).
+    """
+    from ..io import runfile
+    from ..scenes.inertial_shear import polar_histograms
+
+    paths = sorted(run_paths, key=_nominal)
+    chosen = [paths[0], paths[-1]]
+    fig, axes = new_figure(1, 2, width=3.0, height=3.0, subplot_kw={"projection": "polar"})
+    theta_fine = np.linspace(0, 2 * np.pi, 361)
+    contact, normal = get_law("fourier_contact").func, get_law("fourier_normal").func
+    for k, path in enumerate(chosen):
+        snaps = runfile.read_snapshots(path, t_min=steady_from * runfile.snapshot_times(path)[-1])
+        theta, density, fn = polar_histograms(snaps)
+        rep_c = fit("fourier_contact", theta, density)
+        full = np.isfinite(fn)
+        rep_n = fit("fourier_normal", theta[full], fn[full] / np.nanmean(fn))
+        colour = f"C{3 * k}"
+        both = np.concatenate([theta, theta + np.pi])
+        axes[0, 0].plot(both, np.tile(density, 2), "o", ms=2, color=colour, label=f"nominal $I$ = {_nominal(path):g}")
+        axes[0, 0].plot(theta_fine, contact(theta_fine, **rep_c.values), "--", color=colour, lw=0.9,
+                        label=f"fit $a_c$ = {rep_c.values['a_c']:.2f}")
+        axes[0, 1].plot(both, np.tile(fn / np.nanmean(fn), 2), "o", ms=2, color=colour)
+        axes[0, 1].plot(theta_fine, normal(theta_fine, **rep_n.values), "--", color=colour, lw=0.9,
+                        label=f"fit $a_n$ = {rep_n.values['a_n']:.2f}")
+    axes[0, 0].set_title(r"$P(\theta)$", fontsize=8)
+    axes[0, 1].set_title(r"$f_n(\theta)/\langle f_n\rangle$", fontsize=8)
+    for ax in axes[0]:
+        ax.legend(fontsize=5, loc="lower left", bbox_to_anchor=(-0.15, -0.3))
+        ax.tick_params(labelsize=6)
+    fig.suptitle("S2 contact and force anisotropy (seed 004 fig. 9, eq. 12)", fontsize=8)
+    save(fig, out_path)
+
+
+def fig10_mu_anisotropy(table_path, out_path):
+    """μ and its harmonic estimate ½(a_c|sin 2θ_c| + a_n|sin 2θ_n|) (eq. 15) against I, and against each other (fig. 10)."""
+    table = pd.read_csv(table_path)
+    fig, axes = new_figure(1, 2, width=3.4, height=2.9)
+    ax = axes[0, 0]
+    ax.errorbar(table["I"], table["mu"], yerr=table["mu_err"], fmt="o", color="C3", capsize=2, label=r"$\mu$")
+    ax.errorbar(table["I"], table["mu_harmonic"], yerr=table["mu_harmonic_err"], fmt="s--", color="k", ms=3,
+                capsize=2, mfc="none", label=r"$\frac{1}{2}(a_c|\sin 2\theta_c| + a_n|\sin 2\theta_n|)$")
+    _log_i(ax)
+    ax.set_ylabel("friction coefficient")
+    ax.legend(fontsize=6)
+    ax = axes[0, 1]
+    ax.errorbar(table["mu_harmonic"], table["mu"], xerr=table["mu_harmonic_err"], yerr=table["mu_err"], fmt="o",
+                color="C3", capsize=2)
+    top = 1.1 * np.nanmax(np.r_[table["mu"], table["mu_harmonic"]])
+    ax.plot([0, top], [0, top], "k:", lw=0.8, label="equality (eq. 15)")
+    ax.set_xlabel(r"$\frac{1}{2}(a_c|\sin 2\theta_c| + a_n|\sin 2\theta_n|)$")
+    ax.set_ylabel(r"$\mu$")
+    ax.legend(fontsize=6)
+    fig.suptitle("S2 friction from the anisotropies (seed 004 fig. 10, eq. 15)", fontsize=8)
+    save(fig, out_path)
+
+
+def fig11_anisotropy(table_path, out_path):
+    """Contact and force anisotropies a_c, a_n and their directions θ_c, θ_n (with θ₁) against I (fig. 11)."""
+    table = pd.read_csv(table_path)
+    fig, axes = new_figure(1, 2, width=3.4, height=2.9)
+    ax = axes[0, 0]
+    ax.errorbar(table["I"], table["a_c"], yerr=table["a_c_err"], fmt="o-", ms=3, capsize=2, label="$a_c$")
+    ax.errorbar(table["I"], table["a_n"], yerr=table["a_n_err"], fmt="s-", ms=3, capsize=2, label="$a_n$")
+    _log_i(ax)
+    ax.set_ylabel("anisotropy")
+    ax.legend(fontsize=6)
+    ax = axes[0, 1]
+    ax.errorbar(table["I"], np.degrees(table["theta_c"]), yerr=np.degrees(table["theta_c_err"]), fmt="o-", ms=3,
+                capsize=2, label=r"$\theta_c$")
+    ax.errorbar(table["I"], np.degrees(table["theta_n"]), yerr=np.degrees(table["theta_n_err"]), fmt="s-", ms=3,
+                capsize=2, label=r"$\theta_n$")
+    ax.plot(table["I"], np.degrees(table["theta_1"]), "k+", label=r"$\theta_1$ (stress)")
+    ax.plot([1e-5, 0.19], [136.0, 145.2], "D", mfc="none", color="0.4", label=r"seed 004 $\theta_c$")
+    _log_i(ax)
+    ax.set_ylabel("direction (deg)")
+    ax.legend(fontsize=6)
+    fig.suptitle("S2 anisotropies (seed 004 fig. 11, eq. 12)", fontsize=8)
+    save(fig, out_path)
+
+
+def cost_accuracy(table_path, perf_paths, out_path):
+    """Cost of each I point and the error of μ₀ and ν₀ against the total CPU time, adding lower-I points.
+
+    CPU time = wall time × threads from each run's ``.perf.json`` (measured,
+    so this figure is the one artifact that differs between two builds).
+    Points are added from the largest I down; each cumulative set is refitted
+    with eqs. 10–11 (at least three points). Error bars: standard errors of
+    the fits; markers: the distance to seed 004's μ₀ = 0.100 and ν₀ = 0.8425.
+    """
+    table = pd.read_csv(table_path).sort_values("I_nominal", ascending=False)
+    cpu = {}
+    for path in perf_paths:
+        with open(path) as fh:
+            perf = json.load(fh)
+        cpu[_nominal(path.replace(".perf.json", ".h5"))] = perf["wall_time_s"] * perf["threads"]
+    table["cpu"] = [cpu[i] for i in table["I_nominal"]]
+    fig, axes = new_figure(1, 2, width=3.4, height=2.9)
+    ax = axes[0, 0]
+    ax.loglog(table["I"], table["cpu"], "o-", color="C0")
+    ax.set_xlabel("inertial number $I$")
+    ax.set_ylabel("CPU time per run (s)")
+    ax = axes[0, 1]
+    total, rows = table["cpu"].cumsum().to_numpy(), []
+    for k in range(3, len(table) + 1):
+        sub = table.iloc[:k]
+        mu = fit("mu_power", sub["I"].to_numpy(), sub["mu"].to_numpy(), yerr=sub["mu_err"].to_numpy())
+        nu = fit("nu_power", sub["I"].to_numpy(), sub["nu"].to_numpy(), yerr=sub["nu_err"].to_numpy())
+        rows.append((total[k - 1], sub["I"].min(), mu.values["mu0"], mu.stderr["mu0"], nu.values["nu0"],
+                     nu.stderr["nu0"]))
+    if rows:
+        r = np.array(rows, dtype=float)
+        ax.errorbar(r[:, 0], np.abs(r[:, 2] - PAPER_MU["mu0"]), yerr=r[:, 3], fmt="o-", color="C3", capsize=2,
+                    label=r"$|\mu_0 - 0.100|$")
+        ax.errorbar(r[:, 0], np.abs(r[:, 4] - PAPER_NU["nu0"]), yerr=r[:, 5], fmt="s-", color="C0", capsize=2,
+                    label=r"$|\nu_0 - 0.8425|$")
+        for t, i_min in zip(r[:, 0], r[:, 1]):
+            ax.annotate(f"{i_min:.2g}", (t, 0), textcoords="offset points", xytext=(0, 2), fontsize=5, ha="center",
+                        xycoords=("data", "axes fraction"))
+    ax.axhline(0.01, color="C3", lw=0.6, ls=":")
+    ax.axhline(0.005, color="C0", lw=0.6, ls=":")
+    ax.set_xscale("log")
+    ax.set_xlabel("total CPU time (s), lowest $I$ annotated")
+    ax.set_ylabel("error of the extrapolation")
+    ax.legend(fontsize=6)
+    fig.suptitle("S2 cost and accuracy", fontsize=8)
+    save(fig, out_path)
+
+
+def stability(probe_paths, reference, out_path):
+    """Probe results (μ, ν, z*) against κ, dt/t_c and e at a fixed I; refused runs marked ✕ at their value.
+
+    ``reference``: the study's ``kappa``, ``n_c``, ``restitution``; each panel
+    varies one of them, the others at the reference. Shaded: the reference
+    run's μ ± 2 standard errors (drift = a point outside it).
+    """
+    probes = []
+    for path in probe_paths:
+        with open(path) as fh:
+            probes.append(json.load(fh))
+    keys = {"kappa": r"$\kappa = k_n/\sigma_{yy}$", "n_c": r"$dt/t_c = 1/n_c$", "restitution": "restitution $e$"}
+    ref = next((p for p in probes if p["status"] == "ok" and all(p[k] == reference[k] for k in keys)), None)
+    fig, axes = new_figure(2, 3, width=2.5, height=2.2, sharey="row")
+    for col, (key, label) in enumerate(keys.items()):
+        group = sorted((p for p in probes if all(p[k] == reference[k] for k in keys if k != key)), key=lambda p: p[key])
+        x_of = (lambda p: 1.0 / p["n_c"]) if key == "n_c" else (lambda p: p[key])
+        for row, (name, ylabel) in enumerate((("mu", r"$\mu$ (top wall)"), ("nu", r"$\nu$"))):
+            ax = axes[row, col]
+            ok = [p for p in group if p["status"] == "ok"]
+            ax.errorbar([x_of(p) for p in ok], [p[name] for p in ok], yerr=[p[name + "_err"] for p in ok], fmt="o-",
+                        color="C0", capsize=2, ms=3)
+            if ref is not None:
+                ax.axhspan(ref[name] - 2 * ref[name + "_err"], ref[name] + 2 * ref[name + "_err"], color="C0",
+                           alpha=0.15, lw=0)
+            for p in group:
+                if p["status"] != "ok":
+                    ax.axvline(x_of(p), color="C3", lw=0.8, ls="--")
+                    ax.plot([x_of(p)], [0.5], "x", color="C3", ms=7, transform=ax.get_xaxis_transform(),
+                            label="refused" if row == 0 else None)
+            ax.set_xscale("log")
+            if row == 1:
+                ax.set_xlabel(label)
+            if col == 0:
+                ax.set_ylabel(ylabel)
+            if row == 0 and any(p["status"] != "ok" for p in group):
+                ax.legend(fontsize=6)
+    i_probe = probes[0]["inertial_number"] if probes else float("nan")
+    fig.suptitle(f"S2 stability probes at nominal I = {i_probe:g}: one parameter varied, shaded = reference ± 2σ",
+                 fontsize=8)
+    save(fig, out_path)
