@@ -34,8 +34,8 @@ def write_particles(h5, snapshot):
 def write_series(h5, series):
     """``series``: dict name -> list/array sampled at the same instants, under ``/series``."""
     grp = h5.create_group("series")
-    for name, values in series.items():
-        create_dataset(grp, name, np.asarray(values))
+    for name in sorted(series):  # name order, as read back: a rewrite (resumed run) is byte-identical
+        create_dataset(grp, name, np.asarray(series[name]))
 
 
 def write_snapshot(h5, k, snapshot):
@@ -48,8 +48,8 @@ def write_snapshot(h5, k, snapshot):
     cgrp = grp.create_group("contacts")
     for name in Contacts.FIELDS:
         create_dataset(cgrp, name, getattr(snapshot.contacts, name))
-    for key, value in snapshot.extra.items():
-        grp.attrs[key] = value
+    for key in sorted(snapshot.extra):  # name order: what a reader gets back, so a rewrite is byte-identical
+        grp.attrs[key] = snapshot.extra[key]
 
 
 def snapshot_times(path):
