@@ -5,6 +5,7 @@ Subcommands are thin: each hands its remaining arguments to one module's
 
 - ``micromacro bench [cg]`` -- engine (R2, R3) or coarse-graining benchmark
 - ``micromacro fit LAW DATA.csv ...`` -- fit a registered law to a user's table
+- ``micromacro stages [RESULTS]`` -- wall time and particle-steps/s of every stage of a study
 """
 import sys
 from importlib import import_module
@@ -12,6 +13,7 @@ from importlib import import_module
 COMMANDS = {
     "bench": "micromacro.bench",
     "fit": "micromacro.fits.cli",
+    "stages": "micromacro.stages",
 }
 
 
