@@ -30,6 +30,7 @@ plane_shear:              # scene S1: 2D plane shear of frictional disks (seed 0
   pressure: 50.0          # P (Pa)
   packing_time: 0.5       # longest time of each packing phase (s)
   velocities: [0.5, 1.0, 1.5, 2.0, 2.5]   # paper's V_s (m/s) -> I = 0.033 ... 0.17
+  transient_velocity: 0.5 # V_s of the transient figures 2, 4-8 (as in the paper)
   duration: 2.0           # simulated shear time per run (s)
   series_every: 200       # steps between series samples
   snapshot_every: 4000    # steps between snapshots with contacts

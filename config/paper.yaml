@@ -31,6 +31,7 @@ plane_shear:              # scene S1 as published
   pressure: 50.0          # P = 50 Pa
   packing_time: 2.0       # longest packing time (s)
   velocities: [0.5, 1.0, 1.5, 2.0, 2.5]   # V_s (m/s)
+  transient_velocity: 0.5 # V_s of the transient figures 2, 4-8
   duration: 40.0          # 40 s per run
   series_every: 200       # steps between series samples
   snapshot_every: 1000    # the paper's snapshot cadence (large files: ~1 MB per snapshot)

@@ -79,6 +79,7 @@ properties:
         items: {type: number, exclusiveMinimum: 0}
         default: [0.5, 1.0, 1.5, 2.0, 2.5]
         description: "top-plate velocities V_s (m/s), one shear run each"
+      transient_velocity: {type: number, exclusiveMinimum: 0, default: 0.5, description: "the V_s (m/s, one of velocities) whose transient figs. 2, 4-8 show (seed 002: 0.5)"}
       duration: {type: number, exclusiveMinimum: 0, default: 2.0, description: "simulated shear time per run (s)"}
       series_every: {type: integer, minimum: 1, default: 200, description: "steps between cheap series samples"}
       snapshot_every: {type: integer, minimum: 1, default: 2000, description: "steps between snapshots with contacts"}

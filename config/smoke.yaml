@@ -30,6 +30,7 @@ plane_shear:              # scene S1 at a toy size
   pressure: 50.0          # P (Pa)
   packing_time: 0.3       # longest time of each packing phase (s)
   velocities: [1.0, 2.5]  # paper's V_s (m/s)
+  transient_velocity: 1.0 # V_s of the transient figures (one of velocities)
   duration: 0.1           # shear time per run (s)
   series_every: 100       # steps between series samples
   snapshot_every: 1000    # steps between snapshots

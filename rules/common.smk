@@ -4,8 +4,12 @@ from micromacro.config import stage_params
 PS = config["plane_shear"]
 PS_VELOCITIES = [f"{v:g}" for v in PS["velocities"]]
 
-FIGURES = [f"results/figures/{name}.png" for name in ["s1_fig13_mu_I"]] if PS["enabled"] else []
-TABLES = []
+PS_TRANSIENT = f"{PS['transient_velocity']:g}"
+S1_FIGURES = ["s1_fig02_flow", "s1_fig04_dilatancy", "s1_fig05_plate", "s1_fig06_stress", "s1_fig07_network",
+              "s1_fig08_anisotropy", "s1_fig10_velocities", "s1_fig11_anisotropy", "s1_fig12_network",
+              "s1_fig13_mu_I"]
+FIGURES = [f"results/figures/{name}.png" for name in S1_FIGURES] if PS["enabled"] else []
+TABLES = ["results/tables/s1_vs_paper.csv"] if PS["enabled"] else []
 
 IS = config["inertial_shear"]
 IS_INERTIAL = [f"{v:g}" for v in IS["inertial_numbers"]]

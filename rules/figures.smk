@@ -164,3 +164,186 @@ rule s2_stability:
         "results/logs/figures/s2_stability.log",
     script:
         "scripts/rule.py"
+
+
+rule s1_fig02_flow:
+    input:
+        transient=f"results/fields/plane_shear/transient_v{PS_TRANSIENT}.h5",
+    output:
+        figure=report(
+            "results/figures/s1_fig02_flow.png",
+            caption="captions/s1_fig02_flow.rst",
+            category="S1 plane shear (seed 002)",
+        ),
+        pdf="results/figures/s1_fig02_flow.pdf",
+    log:
+        "results/logs/figures/s1_fig02_flow.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "scripts/rule.py"
+
+
+rule s1_fig04_dilatancy:
+    input:
+        transient=f"results/fields/plane_shear/transient_v{PS_TRANSIENT}.h5",
+    output:
+        figure=report(
+            "results/figures/s1_fig04_dilatancy.png",
+            caption="captions/s1_fig04_dilatancy.rst",
+            category="S1 plane shear (seed 002)",
+        ),
+        pdf="results/figures/s1_fig04_dilatancy.pdf",
+    log:
+        "results/logs/figures/s1_fig04_dilatancy.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "scripts/rule.py"
+
+
+rule s1_fig05_plate:
+    input:
+        transient=f"results/fields/plane_shear/transient_v{PS_TRANSIENT}.h5",
+    output:
+        figure=report(
+            "results/figures/s1_fig05_plate.png",
+            caption="captions/s1_fig05_plate.rst",
+            category="S1 plane shear (seed 002)",
+        ),
+        pdf="results/figures/s1_fig05_plate.pdf",
+    log:
+        "results/logs/figures/s1_fig05_plate.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "scripts/rule.py"
+
+
+rule s1_fig06_stress:
+    input:
+        transient=f"results/fields/plane_shear/transient_v{PS_TRANSIENT}.h5",
+    output:
+        figure=report(
+            "results/figures/s1_fig06_stress.png",
+            caption="captions/s1_fig06_stress.rst",
+            category="S1 plane shear (seed 002)",
+        ),
+        pdf="results/figures/s1_fig06_stress.pdf",
+    log:
+        "results/logs/figures/s1_fig06_stress.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "scripts/rule.py"
+
+
+rule s1_fig07_network:
+    input:
+        transient=f"results/fields/plane_shear/transient_v{PS_TRANSIENT}.h5",
+        run=f"results/runs/plane_shear/v{PS_TRANSIENT}.h5",
+    output:
+        figure=report(
+            "results/figures/s1_fig07_network.png",
+            caption="captions/s1_fig07_network.rst",
+            category="S1 plane shear (seed 002)",
+        ),
+        pdf="results/figures/s1_fig07_network.pdf",
+    log:
+        "results/logs/figures/s1_fig07_network.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "scripts/rule.py"
+
+
+rule s1_fig08_anisotropy:
+    input:
+        transient=f"results/fields/plane_shear/transient_v{PS_TRANSIENT}.h5",
+    output:
+        figure=report(
+            "results/figures/s1_fig08_anisotropy.png",
+            caption="captions/s1_fig08_anisotropy.rst",
+            category="S1 plane shear (seed 002)",
+        ),
+        pdf="results/figures/s1_fig08_anisotropy.pdf",
+    log:
+        "results/logs/figures/s1_fig08_anisotropy.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "scripts/rule.py"
+
+
+rule s1_fig10_velocities:
+    input:
+        transients=expand("results/fields/plane_shear/transient_v{velocity}.h5", velocity=PS_VELOCITIES),
+    output:
+        figure=report(
+            "results/figures/s1_fig10_velocities.png",
+            caption="captions/s1_fig10_velocities.rst",
+            category="S1 plane shear (seed 002)",
+        ),
+        pdf="results/figures/s1_fig10_velocities.pdf",
+    log:
+        "results/logs/figures/s1_fig10_velocities.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "scripts/rule.py"
+
+
+rule s1_fig11_anisotropy:
+    input:
+        transients=expand("results/fields/plane_shear/transient_v{velocity}.h5", velocity=PS_VELOCITIES),
+        table="results/fits/plane_shear/steady.csv",
+    output:
+        figure=report(
+            "results/figures/s1_fig11_anisotropy.png",
+            caption="captions/s1_fig11_anisotropy.rst",
+            category="S1 plane shear (seed 002)",
+        ),
+        pdf="results/figures/s1_fig11_anisotropy.pdf",
+    log:
+        "results/logs/figures/s1_fig11_anisotropy.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "scripts/rule.py"
+
+
+rule s1_fig12_network:
+    input:
+        runs=expand("results/runs/plane_shear/v{velocity}.h5", velocity=PS_VELOCITIES),
+        table="results/fits/plane_shear/steady.csv",
+    output:
+        figure=report(
+            "results/figures/s1_fig12_network.png",
+            caption="captions/s1_fig12_network.rst",
+            category="S1 plane shear (seed 002)",
+        ),
+        pdf="results/figures/s1_fig12_network.pdf",
+    log:
+        "results/logs/figures/s1_fig12_network.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "scripts/rule.py"

@@ -58,3 +58,23 @@ rule inertial_shear_compare:
         runtime=5,
     script:
         "scripts/rule.py"
+
+
+rule s1_vs_paper:
+    input:
+        transient=f"results/fields/plane_shear/transient_v{PS_TRANSIENT}.h5",
+        table="results/fits/plane_shear/steady.csv",
+        fits="results/fits/plane_shear/mu_I.json",
+    output:
+        table=report("results/tables/s1_vs_paper.csv", caption="captions/s1_vs_paper.rst",
+                     category="S1 plane shear (seed 002)"),
+    params:
+        scene=stage_params(config, "plane_shear", "compare"),
+    log:
+        "results/logs/tables/s1_vs_paper.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "scripts/rule.py"

@@ -94,7 +94,7 @@ STAGE_KEYS = {
         "fields": ("grains", "coarse_grain"),
         "rheology": ("grains", "pressure", "height", "coarse_grain"),
         "transient": ("coarse_grain",),
-        "compare": ("coarse_grain",),
+        "compare": ("height", "coarse_grain"),
     },
     "inertial_shear": {
         "rcp": _S2 + ("compression", "rcp"),

@@ -220,7 +220,6 @@ def plane_shear_transient(inputs, outputs, params, wildcards, log=None, threads=
     """The transient of one S1 run, snapshot by snapshot (seed 002 figs. 2, 4–8): scalars, profiles,
     layer velocities, plate friction, the T/A/S stages detected from the data and the polar
     distributions P(θ), f_n(θ), f_t(θ) at the stage moments."""
-    from .micro import anisotropy_histogram
     from .scenes import plane_shear as ps
 
     logger = get_logger("plane_shear_transient", log)
@@ -256,11 +255,10 @@ def plane_shear_transient(inputs, outputs, params, wildcards, log=None, threads=
         create_dataset(h5, "layers/vx", np.array(layers))
         grp = h5.create_group("polar")
         for k in ps.moments(series["t"], stages):
-            hist = anisotropy_histogram(snapshots[k]).histograms
             sub = grp.create_group(f"{k:05d}")
             sub.attrs["t"] = snapshots[k].t
-            for key in ("theta", "P", "f_n", "f_t"):
-                create_dataset(sub, key, hist[key])
+            for key, value in ps.polar_distributions(snapshots, k).items():
+                create_dataset(sub, key, value)
 
 
 @rule
@@ -578,6 +576,98 @@ def s2_stability(inputs, outputs, params, wildcards, log=None, threads=1):
     from .figures import s2
 
     s2.stability(inputs["probes"], _s2_reference(params), outputs["figure"])
+
+
+@rule
+def s1_vs_paper(inputs, outputs, params, wildcards, log=None, threads=1):
+    """``results/tables/s1_vs_paper.csv``: every number of REFERENCE §S1 beside the measured one."""
+    import h5py
+    import pandas as pd
+
+    from .scenes import plane_shear as ps
+
+    cfg = params["scene"]
+    with h5py.File(inputs["transient"], "r") as h5:
+        series = {k: v[()] for k, v in h5["series"].items()}
+        stages = json.loads(h5.attrs["provenance"])["stats"]
+    with open(inputs["fits"]) as fh:
+        fits = json.load(fh)["fits"]
+    t_from = cfg["coarse_grain"]["steady_from"] * series["t"][-1]
+    rows = ps.compare_with_paper(series, stages, pd.read_csv(inputs["table"]), fits, cfg["height"], t_from)
+    with atomic_path(outputs["table"]) as tmp:
+        pd.DataFrame(rows).to_csv(tmp, index=False, float_format="%.6g")
+
+
+@rule
+def s1_fig02_flow(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 002 fig. 2: horizontal flow state and T/A/S stages."""
+    from .figures import s1
+
+    s1.fig02_flow(inputs["transient"], outputs["figure"])
+
+
+@rule
+def s1_fig04_dilatancy(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 002 fig. 4: vertical velocity and dilatancy ε_yy."""
+    from .figures import s1
+
+    s1.fig04_dilatancy(inputs["transient"], outputs["figure"])
+
+
+@rule
+def s1_fig05_plate(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 002 fig. 5: top-plate stresses, μ′ and φ over the transient."""
+    from .figures import s1
+
+    s1.fig05_plate(inputs["transient"], outputs["figure"])
+
+
+@rule
+def s1_fig06_stress(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 002 fig. 6: bulk stresses and μ_e against μ′ over the transient."""
+    from .figures import s1
+
+    s1.fig06_stress(inputs["transient"], outputs["figure"])
+
+
+@rule
+def s1_fig07_network(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 002 fig. 7: force networks and contact statistics over the transient."""
+    from .figures import s1
+
+    s1.fig07_network(inputs["transient"], inputs["run"], outputs["figure"])
+
+
+@rule
+def s1_fig08_anisotropy(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 002 fig. 8: polar distributions and anisotropies over the transient."""
+    from .figures import s1
+
+    s1.fig08_anisotropy(inputs["transient"], outputs["figure"])
+
+
+@rule
+def s1_fig10_velocities(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 002 fig. 10: plate and bulk friction over the transient for every V_s."""
+    from .figures import s1
+
+    s1.fig10_velocities(inputs["transients"], outputs["figure"])
+
+
+@rule
+def s1_fig11_anisotropy(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 002 figs. 11 and 13b: anisotropies for every V_s and against I."""
+    from .figures import s1
+
+    s1.fig11_anisotropy_velocities(inputs["transients"], inputs["table"], outputs["figure"])
+
+
+@rule
+def s1_fig12_network(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Seed 002 fig. 12: steady force networks and strong/weak statistics against V_s."""
+    from .figures import s1
+
+    s1.fig12_network_velocities(inputs["table"], inputs["runs"], outputs["figure"])
 
 
 if __name__ == "__main__":  # pragma: no cover

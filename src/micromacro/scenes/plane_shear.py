@@ -215,9 +215,11 @@ def steady_rheology(fields, bulk, snapshots, series, t_from, scene):
         the series' scatter (blocks of the window); ``a_c``, ``a_n``, ``a_t``,
         ``mu_star`` = ½(a_c + a_n + a_t) (eq. 6, tensor method, mean over
         snapshots, standard error of the mean); bulk solid fraction ``phi``;
-        contacts per grain ``Z``.
+        contacts per grain ``Z``, strong and weak contact numbers ``N_s``, ``N_w``, the
+        strong number ratio ``R_s`` and force-bearing ratio ``B_s`` (means over the
+        snapshots, block errors).
     """
-    from ..micro import anisotropy_tensor, coordination
+    from ..micro import anisotropy_tensor, coordination, strong_weak
 
     sigma, err = fields.data["stress"][bulk], fields.errors.get("stress")
     gdot = np.abs(fields.data["velocity_gradient"][bulk, 0, 1])
@@ -242,7 +244,13 @@ def steady_rheology(fields, bulk, snapshots, series, t_from, scene):
     row["mu_star"] = 0.5 * (row["a_c"] + row["a_n"] + row["a_t"])
     row["mu_star_err"] = 0.5 * np.sqrt(row["a_c_err"] ** 2 + row["a_n_err"] ** 2 + row["a_t_err"] ** 2)
     row["phi"] = fields.data["volume_fraction"][bulk].mean()
-    row["Z"] = np.mean([coordination(s).Z for s in snapshots])
+    networks = [strong_weak(s) for s in snapshots]
+    per_snapshot = {"Z": [coordination(s).Z for s in snapshots], "N_s": [n.N_s for n in networks],
+                    "N_w": [n.N_w for n in networks], "R_s": [n.R_s for n in networks],
+                    "B_s": [n.B_s for n in networks]}
+    for name, values in per_snapshot.items():
+        row[name] = np.mean(values)
+        row[name + "_err"] = _block_error(np.asarray(values, dtype=float))
     return row
 
 
@@ -345,7 +353,8 @@ def transient_state(snapshot, scene, plate_velocity, grid, edges, opts):
     -------
     scalars : dict
         :data:`TRANSIENT_SCALARS`: ε̇ᵉₓₓ = (2/N_p) Σ Vₓ/V (eq. 2); H_t; DH_F; bulk stress
-        (contact + kinetic with δV relative to the local mean, eq. 3) and μ_e = σ_xy/σ_yy,
+        (contact + kinetic with δV relative to the local mean, eq. 3; σ_xy signed positive
+        when it resists the top plate's motion along +x, like σ_t) and μ_e = σ_xy/σ_yy,
         bulk φ; Z (contacts per free grain, wall contacts included), N_c, N_s (f ≥ ⟨f⟩), N_w,
         R_s = N_s/N_c, B_s = Σ_s f/Σ f (grain–grain contacts); a_c, a_n, a_t and their
         directions (eq. 5, tensor method), μ* = ½(a_c + a_n + a_t) (eq. 6).
@@ -373,8 +382,8 @@ def transient_state(snapshot, scene, plate_velocity, grid, edges, opts):
     scalars = {
         "t": snapshot.t, "exx_rate": 2 * snapshot.v[free, 0].mean() / plate_velocity, "gap": plate_gap(snapshot),
         "dh_f": flowing_fraction(layers, plate_velocity),
-        "sigma_xx": sig_bulk[0, 0], "sigma_yy": sig_bulk[1, 1], "sigma_xy": sig_bulk[0, 1],
-        "mu_e": sig_bulk[0, 1] / sig_bulk[1, 1], "phi": fields.data["volume_fraction"][bulk].mean(),
+        "sigma_xx": sig_bulk[0, 0], "sigma_yy": sig_bulk[1, 1], "sigma_xy": -sig_bulk[0, 1],
+        "mu_e": -sig_bulk[0, 1] / sig_bulk[1, 1], "phi": fields.data["volume_fraction"][bulk].mean(),
         "Z": coordination(snapshot).Z, "N_c": net.N_c, "N_s": net.N_s, "N_w": net.N_w, "R_s": net.R_s,
         "B_s": net.B_s, "a_c": aniso.a_c, "a_n": aniso.a_n, "a_t": aniso.a_t, "theta_c": aniso.theta_c,
         "theta_n": aniso.theta_n, "theta_t": aniso.theta_t, "mu_star": 0.5 * (aniso.a_c + aniso.a_n + aniso.a_t),
@@ -403,3 +412,121 @@ def moments(t, stages):
     t_S = stages["t_S"] if np.isfinite(stages["t_S"]) else 0.75 * t[-1]
     wanted = [t[0], 0.5 * t_T, t_T, 0.5 * (t_T + t_S), t_S, t[-1]]
     return sorted({int(np.argmin(np.abs(t - w))) for w in wanted})
+
+
+def polar_distributions(snapshots, k, half_window=2, n_bins=18):
+    """P(θ), f_n(θ), f_t(θ) (seed 002 eq. 5) around snapshot ``k``: the grain–grain contacts of
+    snapshots k − ``half_window`` … k + ``half_window`` pooled into ``n_bins`` angular bins over
+    [0, π) (:func:`micromacro.micro.anisotropy_histogram`); keys ``theta`` (rad), ``P`` (1/rad),
+    ``f_n``, ``f_t`` (N/m, per unit thickness) and ``fit`` = (a_c, θ_c, a_n, θ_n, a_t, θ_t, f̄)."""
+    from ..micro import anisotropy_histogram, select_contacts
+
+    window = snapshots[max(0, k - half_window): k + half_window + 1]
+    pooled = [select_contacts(s) for s in window]
+    normals = np.concatenate([c.normal for c in pooled])
+    forces = np.concatenate([c.force for c in pooled])
+    a = anisotropy_histogram(normals, forces, n_bins=n_bins)
+    out = {key: a.histograms[key] for key in ("theta", "P", "f_n", "f_t")}
+    out["fit"] = np.array([a.a_c, a.theta_c, a.a_n, a.theta_n, a.a_t, a.theta_t, a.f_mean])
+    return out
+
+
+# --------------------------------------------------------------------- comparison with the paper
+#: Seed 002's table 2: (μ_s, μ_g, I₀) of μ = μ_s + (μ_g − μ_s)/(I₀/I + 1) (eq. 8).
+PAPER_TABLE2 = {"mu_prime": (0.2505, 0.7444, 0.3414), "mu_star": (0.2598, 0.7698, 0.3595),
+                "mu_e": (0.2629, 0.7777, 0.3373)}
+
+
+def steady_mean(series, key, t_from):
+    """Mean of a transient series over t ≥ ``t_from`` and its block standard error."""
+    values = np.asarray(series[key], dtype=float)[series["t"] >= t_from]
+    return float(values.mean()), float(_block_error(values))
+
+
+def _row(quantity, paper, measured, uncertainty=np.nan, bound=np.nan, relative=False):
+    """One comparison row; ``ok`` = |measured − paper| ≤ max(2·uncertainty, bound) (bound relative
+    to the paper's value when ``relative``), empty when there is no bound."""
+    tol = bound * abs(paper) if relative else bound
+    if not np.isfinite(tol):
+        ok = ""
+    else:
+        ok = bool(abs(measured - paper) <= max(2 * np.nan_to_num(uncertainty), tol))
+    bound_text = "" if not np.isfinite(bound) else (f"{100 * bound:g} %" if relative else f"{bound:g}")
+    return {"quantity": quantity, "paper": paper, "measured": measured, "uncertainty": uncertainty,
+            "bound": bound_text, "ok": ok}
+
+
+def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
+    """Every number of REFERENCE §S1 beside its measurement (rows of ``s1_vs_paper.csv``).
+
+    Parameters
+    ----------
+    transient : dict of arrays
+        Series of the V_s = 0.5 m/s transient (:func:`transient_state`, :func:`plate_friction`).
+    stages : dict
+        :func:`detect_stages` of that run.
+    steady : pandas.DataFrame
+        The steady table of every velocity (``plane_shear_rheology``).
+    fits : dict
+        μ(I) fit reports by friction name.
+    height_d : float
+        H/d of the cell: the stage times are also given scaled to the paper's H = 96 d by
+        (96 d/H)², the diffusive scaling of the momentum transfer (t ∝ H²/(γ̇ d²)).
+    t_from : float
+        Start of the steady window of the transient run (s).
+
+    Returns
+    -------
+    list of dict
+        ``quantity, paper, measured, uncertainty, bound, ok``. Bounds: the issue's (ε̇ᵉₓₓ ± 0.05,
+        anisotropies ± 0.05, Z and μ_e(I) ± 10 %), elsewhere an indicative one named in the
+        quantity; ``ok`` is empty where the paper gives no number to bound (stage times).
+    """
+    s = transient
+    m = lambda key: steady_mean(s, key, t_from)  # noqa: E731
+    scale = (PAPER_HEIGHT / height_d) ** 2
+    rows = [_row("exx_rate steady", 1.0, *m("exx_rate"), bound=0.05)]
+    rows += [_row("t_T (s), T ends at DH_F = 1", 6.5, stages["t_T"]),
+             _row("t_T x (96 d/H)^2 (s)", 6.5, stages["t_T"] * scale),
+             _row("t_S (s), S starts", 27.0, stages["t_S"]),
+             _row("t_S x (96 d/H)^2 (s)", 27.0, stages["t_S"] * scale),
+             _row("stages ordered T < A < S (1 = yes)", 1.0, float(stages["ordered"]), bound=0.0)]
+    eps, eps_err = m("eps_yy")
+    rows.append(_row("eps_yy steady (indicative bound 50 %)", 0.05, eps, eps_err, bound=0.5, relative=True))
+    rows.append(_row("Z initial (indicative 10 %)", 3.6, s["Z"][0], bound=0.1, relative=True))
+    rows.append(_row("Z steady", 2.3, *m("Z"), bound=0.1, relative=True))
+    rows.append(_row("R_c^s (indicative 0.03)", 0.37, *m("R_s"), bound=0.03))
+    rows.append(_row("B_f^s initial (indicative 0.03)", 0.68, s["B_s"][0], bound=0.03))
+    rows.append(_row("B_f^s steady (indicative 0.03)", 0.73, *m("B_s"), bound=0.03))
+    for key, paper in (("a_c", 0.0), ("a_n", 0.237), ("a_t", 0.075)):
+        rows.append(_row(f"{key} initial", paper, s[key][0], bound=0.05))
+    for key, paper in (("a_c", 0.32), ("a_n", 0.24), ("a_t", 0.06)):
+        rows.append(_row(f"{key} steady V_s = 0.5", paper, *m(key), bound=0.05))
+    lo, hi = steady.iloc[steady["I"].idxmin()], steady.iloc[steady["I"].idxmax()]
+    for key, (p_lo, p_hi) in (("a_c", (0.34, 0.47)), ("a_n", (0.23, 0.30)), ("a_t", (0.06, 0.09))):
+        rows.append(_row(f"{key} steady at lowest I", p_lo, lo[key], lo[key + "_err"], bound=0.05))
+        rows.append(_row(f"{key} steady at highest I", p_hi, hi[key], hi[key + "_err"], bound=0.05))
+    transient_part = s["t"] < (stages["t_S"] if np.isfinite(stages["t_S"]) else t_from)
+    above = np.mean(s["mu_prime"][transient_part][1:] > s["mu_e"][transient_part][1:])
+    rows.append(_row("fraction of T+A snapshots with mu' > mu_e (indicative 0.5)", 1.0, float(above), bound=0.5))
+    mp, mp_err = m("mu_prime")
+    me, me_err = m("mu_e")
+    ms, ms_err = m("mu_star")
+    rows.append(_row("mu'/mu_e steady (indicative 10 %)", 1.0, mp / me, np.hypot(mp_err / me, mp * me_err / me**2),
+                     bound=0.1, relative=True))
+    rows.append(_row("mu*/mu_e steady (indicative 10 %)", 1.0, ms / me, np.hypot(ms_err / me, ms * me_err / me**2),
+                     bound=0.1, relative=True))
+    slow = steady.iloc[(steady["V_s"] - 0.5).abs().idxmin()]
+    rows.append(_row(f"bulk I at V_s = {slow['V_s']:g} (indicative 10 %)", 0.033, slow["I"], slow.get("I_err", np.nan),
+                     bound=0.1, relative=True))
+    mu_law = lambda i, p: p[0] + (p[1] - p[0]) / (p[2] / i + 1)  # noqa: E731 (seed 002 eq. 8)
+    for _, r in steady.iterrows():
+        rows.append(_row(f"mu_e at I = {r['I']:.4f} (V_s = {r['V_s']:g}) vs table-2 curve", mu_law(r["I"], PAPER_TABLE2["mu_e"]),
+                         r["mu_e"], r.get("mu_e_err", np.nan), bound=0.1, relative=True))
+    for name, paper in PAPER_TABLE2.items():
+        params = fits[name]["params"]
+        for key, value in zip(("mu_s", "mu_2", "I0"), paper):
+            label = {"mu_s": "mu_s", "mu_2": "mu_g", "I0": "I_0"}[key]
+            rows.append(_row(f"table 2 {name} {label} (indicative 10 %)", value, params[key]["value"],
+                             params[key].get("stderr") or np.nan, bound=0.1, relative=True))
+    return rows
