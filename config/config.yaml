@@ -58,7 +58,6 @@ inertial_shear:           # scene S2: inertial shear of frictionless disks betwe
   height: 20              # H/d between the walls' mean heights (paper: 15 000 grains / 200 d ~ 90 d)
   wall_thickness: 3       # glued layers 3 d thick, as in the paper
   pressure: 50.0          # sigma_yy (Pa)
-  packing_time: 2.0       # longest time of each packing phase (s)
   compression:            # RCP: isotropic frictionless compression of periodic samples
     start: 0.4            # random start at nu = 0.4
     strain: 4.0e-3        # largest linear strain per stage

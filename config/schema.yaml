@@ -113,7 +113,6 @@ properties:
       height: {type: number, minimum: 8, default: 20, description: "target H/d between the walls' mean heights"}
       wall_thickness: {type: number, exclusiveMinimum: 0, default: 3, description: "thickness of each glued wall layer (d)"}
       pressure: {type: number, exclusiveMinimum: 0, default: 50.0, description: "sigma_yy held by the top wall's servo (Pa, per unit thickness)"}
-      packing_time: {type: number, exclusiveMinimum: 0, default: 0.5, description: "longest time of each packing phase (s)"}
       compression:
         type: object
         additionalProperties: false

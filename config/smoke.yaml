@@ -58,7 +58,6 @@ inertial_shear:           # scene S2 at a toy size
   height: 10              # H/d
   wall_thickness: 3       # glued layers 3 d thick, as in the paper
   pressure: 50.0          # sigma_yy (Pa)
-  packing_time: 1.0       # longest time of each packing phase (s)
   compression:            # RCP: isotropic frictionless compression of periodic samples
     start: 0.4            # random start at nu = 0.4
     strain: 1.0e-2        # largest linear strain per stage

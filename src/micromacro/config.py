@@ -98,7 +98,7 @@ STAGE_KEYS = {
     },
     "inertial_shear": {
         "rcp": _S2 + ("compression", "rcp"),
-        "packing": _S2 + _S2_CELL + ("packing_time",),
+        "packing": _S2 + _S2_CELL + ("compression",),
         "run": _S2 + _S2_CELL + _S2_RUN,
         "probe": _S2 + _S2_CELL + _S2_RUN + ("probe", "coarse_grain"),
         "fields": ("grains", "coarse_grain"),

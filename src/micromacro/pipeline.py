@@ -318,12 +318,10 @@ def inertial_shear_packing(inputs, outputs, params, wildcards, log=None, threads
     seed = _seed(params["seed"], "inertial_shear", "packing")
     start = time.perf_counter()
 
-    def progress(sim):
-        m = sim.measure()
-        logger.info("packing t = %.4g s step %d: E_kin = %.3g J/m, contacts %d", m["t"], m["step"],
-                    m["kinetic_energy"], m["n_contacts"])
+    def progress(record):
+        logger.info("compression: nu = %.5f, p = %.4g Pa, %d steps", record["nu"], record["p"], record["steps"])
 
-    snap, stats = s2.make_packing(scene, np.random.default_rng(seed), params["scene"]["packing_time"], progress)
+    snap, stats = s2.make_packing(scene, np.random.default_rng(seed), params["scene"]["compression"], progress)
     logger.info("packing done: %s", stats)
     with atomic_h5(outputs["packing"]) as h5:
         attach(h5, provenance(params, seed=seed, **stats))

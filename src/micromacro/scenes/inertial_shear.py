@@ -331,32 +331,44 @@ def measure_rcp(scene, n_grains, rng, opts, progress=lambda record: None):
 
 
 # --------------------------------------------------------------------- packing with glued walls
-def make_packing(scene, rng, max_time, progress=lambda sim: None):
-    """Dense S2 packing between two glued layers (:mod:`micromacro.packing`) and its statistics.
+def make_packing(scene, rng, opts, progress=lambda record: None):
+    """Dense S2 packing with its two glued walls, as in seed 004 §2.2, and its statistics.
 
-    Free grains N = 0.84 L (H − t_w)/⟨π D²/4⟩ (the band between the walls'
-    mean heights that the wall grains do not reach into) on the loose
-    lattice, two :class:`~micromacro.packing.GluedLayer` walls t_w = 3 d thick
-    of the same size law, no rotational degree of freedom; frictionless
-    servo compression to σ_yy (:func:`micromacro.packing.compress`).
+    The paper glues the grains of the bottom and top layers (3 d thick) of a
+    dense packing. :mod:`micromacro.packing` builds its glued layers on the
+    loose start lattice instead (walls at ν ≈ 0.4, with holes that free grains
+    sink into), so this scene builds on its pieces: grains of the size law in a
+    doubly periodic box of aspect L/(H + t_w) are compressed isotropically to
+    ≈ σ_yy (:func:`compress_isotropic`, ``opts`` its parameters); the grains
+    with centres in the bottom t_w of the box form wall BOTTOM, those in the
+    top t_w wall TOP (t_w = 3 d), and y becomes non-periodic, with room above
+    for dilation. The shear runs' servo then brings the stack to σ_yy.
 
     Returns
     -------
     Snapshot
-        Groups −1 (free), BOTTOM, TOP; box periodic in x only.
+        At rest, groups −1 (free), BOTTOM, TOP; box periodic in x only.
     dict
-        The compression's statistics plus ``height_d`` (H/d), ``width_d`` and ``solid_fraction``.
+        ``n_grains`` (free), ``n_wall`` [2], ``height_d`` (H/d, walls' mean
+        heights), ``width_d``, ``nu`` and ``p`` (Pa) at the end of the
+        compression, ``steps``.
     """
+    aspect = (scene.height + scene.wall_thickness) / scene.width
     law = scene.size_law()
-    n = int(round(0.84 * scene.width * (scene.height - scene.wall_thickness) / law.mean_area()))
-    wall = packing.GluedLayer(law, scene.wall_thickness)
-    state = packing.loose_cell(rng, law.draw(rng, n), scene.width, bottom=wall, top=wall, rotation=False)
-    sim, stats = packing.compress(state, scene.density, scene.contact_model(),
-                                  packing.Compression(pressure=scene.pressure, max_time=max_time), progress,
-                                  n_c=scene.n_c, skin=scene.skin, max_overlap=scene.max_overlap)
-    snap = sim.snapshot()
-    stats.update(height_d=packing.wall_gap(snap) / scene.d, width_d=packing.width_of(snap) / scene.d,
-                 solid_fraction=packing.solid_fraction(snap))
+    n = int(round(0.84 * scene.width * scene.width * aspect / law.mean_area()))
+    radius = law.draw(rng, n) / 2
+    width0 = np.sqrt(grain_area(radius).sum() / opts["start"] / aspect)
+    x, length, records = compress_isotropic(scene, radius, np.array([width0, width0 * aspect]), rng, opts, progress)
+    band = scene.wall_thickness / (scene.height + scene.wall_thickness) * length[1]
+    group = np.full(n, -1, np.int32)
+    group[x[:, 1] < band] = packing.BOTTOM
+    group[x[:, 1] >= length[1] - band] = packing.TOP
+    snap = Snapshot(t=0.0, x=x, v=np.zeros_like(x), omega=np.zeros((n, 0)), radius=radius, mass=None, group=group,
+                    contacts=None, box_lo=np.array([0.0, -scene.d]), box_hi=np.array([length[0], 1.5 * length[1]]),
+                    periodic=np.array([True, False]))
+    stats = {"n_grains": int(np.sum(group < 0)), "n_wall": [int(np.sum(group == k)) for k in (packing.BOTTOM, packing.TOP)],
+             "height_d": packing.wall_gap(snap) / scene.d, "width_d": length[0] / scene.d, "nu": records[-1]["nu"],
+             "p": records[-1]["p"], "steps": records[-1]["steps"]}
     return snap, stats
 
 
