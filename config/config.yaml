@@ -25,15 +25,23 @@ plane_shear:              # scene S1: 2D plane shear of frictional disks (seed 0
     steady_from: 0.5      # steady window: second half of each run
     blocks: 5             # block averages for standard errors
   width: 40               # L/d (paper: 200)
-  height: 24              # H/d (paper: 96); V_s scaled by H/96 keeps I
+  height: 20              # H/d (paper: 96); V_s scaled by H/96 keeps I (docs/s1.md)
   solid_fraction: 0.84    # sets N = phi L H / <pi r^2>
   pressure: 50.0          # P (Pa)
   packing_time: 0.5       # longest time of each packing phase (s)
   velocities: [0.5, 1.0, 1.5, 2.0, 2.5]   # paper's V_s (m/s) -> I = 0.033 ... 0.17
   transient_velocity: 0.5 # V_s of the transient figures 2, 4-8 (as in the paper)
-  duration: 2.0           # simulated shear time per run (s)
+  duration: 2.5           # simulated shear time per run (s): ~2.5 x the stabilisation time t_S at H = 20 d
   series_every: 200       # steps between series samples
-  snapshot_every: 4000    # steps between snapshots with contacts
+  snapshot_every: 5000    # steps between snapshots with contacts (~190 per run)
+  cost:                   # speed-vs-accuracy runs (s1_cost_accuracy), each its own packing and run
+    velocity: 0.5         # paper V_s of the variants; the default run at it is the reference
+    variants:             # name: overrides (height, width in d; duration s; kappa; n_c)
+      H12: {height: 12, width: 24, duration: 0.9}                  # smaller cell, t ~ H^2
+      H16: {height: 16, width: 32, duration: 1.6}                  # intermediate cell
+      H12_k1e3: {height: 12, width: 24, duration: 0.9, kappa: 1.0e+3}  # 10x softer
+      H12_n25: {height: 12, width: 24, duration: 0.9, n_c: 25}     # dt = t_c/25
+      H12_n100: {height: 12, width: 24, duration: 0.9, n_c: 100}   # dt = t_c/100
 
 inertial_shear:           # scene S2: inertial shear of frictionless disks between glued-grain walls (seed 004)
   enabled: true           # build its figures and tables in `rule all`
@@ -69,13 +77,13 @@ inertial_shear:           # scene S2: inertial shear of frictionless disks betwe
   rcp:
     samples: 3            # independent samples
     grains: 400           # grains per sample (~ the shear cell's)
-  inertial_numbers: [0.2, 0.1, 0.05, 0.02, 0.01, 0.005]   # nominal I (paper: 6.2e-6 ... 0.2)
+  inertial_numbers: [0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001]   # nominal I (paper: 6.2e-6 ... 0.2)
   strain: 4.0             # shear strain per run (paper: 4 at small I ... 50 at large I)
   min_time: 100           # and at least 100 tau per run
   samples: 400            # series samples per run
   snapshots: 40           # snapshots with contacts per run
   probe:                  # stability: one parameter varied at a time from the values above
-    inertial_number: 0.02 # nominal I of the probes
+    inertial_number: 0.01 # nominal I of the probes
     strain: 2.0           # strain per probe
     kappas: [1.0e+2, 1.0e+3, 1.0e+4, 1.0e+5]
     n_cs: [2, 3, 5, 10, 50]           # n_c = 2 is refused by the engine (dt >= t_c/2)

@@ -35,3 +35,10 @@ plane_shear:              # scene S1 as published
   duration: 40.0          # 40 s per run
   series_every: 200       # steps between series samples
   snapshot_every: 1000    # the paper's snapshot cadence (large files: ~1 MB per snapshot)
+  cost:                   # speed-vs-accuracy runs against the paper-scale run
+    velocity: 0.5         # paper V_s of the variants
+    variants:             # name: overrides (height, width in d; duration s; kappa; n_c)
+      H24: {height: 24, width: 50, duration: 2.5}                   # the default study's order of size
+      H48: {height: 48, width: 100, duration: 10.0}                 # half the paper's cell, t ~ H^2
+      H96_k1e3: {kappa: 1.0e+3}                                     # 10x softer, paper cell
+      H96_n25: {n_c: 25}                                            # dt = t_c/25, paper cell

@@ -82,6 +82,26 @@ properties:
       transient_velocity: {type: number, exclusiveMinimum: 0, default: 0.5, description: "the V_s (m/s, one of velocities) whose transient figs. 2, 4-8 show (seed 002: 0.5)"}
       duration: {type: number, exclusiveMinimum: 0, default: 2.0, description: "simulated shear time per run (s)"}
       series_every: {type: integer, minimum: 1, default: 200, description: "steps between cheap series samples"}
+      cost:
+        type: object
+        additionalProperties: false
+        description: "Speed-vs-accuracy runs (figure s1_cost_accuracy): each variant has its own packing and shear run at one V_s."
+        default: {}
+        properties:
+          velocity: {type: number, exclusiveMinimum: 0, default: 0.5, description: "paper V_s (m/s) of the variant runs; must be one of velocities (the default run at it is the chart's reference point)"}
+          variants:
+            type: object
+            description: "name -> overrides of this section: height, width (d), duration (s), kappa, n_c"
+            default: {}
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              properties:
+                height: {type: number, minimum: 4, description: "H/d"}
+                width: {type: number, minimum: 4, description: "L/d"}
+                duration: {type: number, exclusiveMinimum: 0, description: "simulated shear time (s)"}
+                kappa: {type: number, minimum: 10, description: "k_n/P"}
+                n_c: {type: number, minimum: 5, description: "dt = t_c/n_c"}
       snapshot_every: {type: integer, minimum: 1, default: 2000, description: "steps between snapshots with contacts"}
   inertial_shear:
     type: object

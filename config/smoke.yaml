@@ -34,6 +34,10 @@ plane_shear:              # scene S1 at a toy size
   duration: 0.1           # shear time per run (s)
   series_every: 100       # steps between series samples
   snapshot_every: 1000    # steps between snapshots
+  cost:                   # one tiny speed-vs-accuracy variant (plumbing only)
+    velocity: 1.0         # paper V_s of the variant (one of velocities)
+    variants:
+      H8: {height: 8, width: 10, duration: 0.05}   # smaller than the smoke cell
 
 inertial_shear:           # scene S2 at a toy size
   enabled: true           # build its figures and tables in `rule all`

@@ -7,7 +7,9 @@ PS_VELOCITIES = [f"{v:g}" for v in PS["velocities"]]
 PS_TRANSIENT = f"{PS['transient_velocity']:g}"
 S1_FIGURES = ["s1_fig02_flow", "s1_fig04_dilatancy", "s1_fig05_plate", "s1_fig06_stress", "s1_fig07_network",
               "s1_fig08_anisotropy", "s1_fig10_velocities", "s1_fig11_anisotropy", "s1_fig12_network",
-              "s1_fig13_mu_I"]
+              "s1_fig13_mu_I", "s1_cost_accuracy"]
+PS_COST = list(PS["cost"]["variants"])
+PS_COST_VELOCITY = f"{PS['cost']['velocity']:g}"
 FIGURES = [f"results/figures/{name}.png" for name in S1_FIGURES] if PS["enabled"] else []
 TABLES = ["results/tables/s1_vs_paper.csv"] if PS["enabled"] else []
 

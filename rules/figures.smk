@@ -347,3 +347,28 @@ rule s1_fig12_network:
         runtime=5,
     script:
         "scripts/rule.py"
+
+
+rule s1_cost_accuracy:
+    input:
+        summaries=expand("results/cost/plane_shear/{variant}.json", variant=PS_COST),
+        perfs=expand("results/cost/plane_shear/{variant}.perf.json", variant=PS_COST),
+        transient=f"results/fields/plane_shear/transient_v{PS_COST_VELOCITY}.h5",
+        perf=f"results/runs/plane_shear/v{PS_COST_VELOCITY}.perf.json",
+    output:
+        figure=report(
+            "results/figures/s1_cost_accuracy.png",
+            caption="captions/s1_cost_accuracy.rst",
+            category="S1 plane shear (seed 002)",
+        ),
+        pdf="results/figures/s1_cost_accuracy.pdf",
+    params:
+        scene=stage_params(config, "plane_shear", "cost"),
+    log:
+        "results/logs/figures/s1_cost_accuracy.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "scripts/rule.py"

@@ -59,3 +59,22 @@ rule inertial_shear_probe:
         runtime=120,
     script:
         "scripts/rule.py"
+
+
+rule plane_shear_cost:
+    output:
+        summary="results/cost/plane_shear/{variant}.json",
+        perf="results/cost/plane_shear/{variant}.perf.json",
+    params:
+        scene=stage_params(config, "plane_shear", "cost"),
+        seed=config["seed"],
+    log:
+        "results/logs/cost/plane_shear/{variant}.log",
+    benchmark:
+        "results/benchmarks/cost/plane_shear/{variant}.tsv"
+    threads: config["threads"]
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    script:
+        "scripts/rule.py"

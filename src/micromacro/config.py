@@ -95,6 +95,7 @@ STAGE_KEYS = {
         "rheology": ("grains", "pressure", "height", "coarse_grain"),
         "transient": ("coarse_grain",),
         "compare": ("height", "coarse_grain"),
+        "cost": _COMMON + ("packing_time", "duration", "series_every", "snapshot_every", "coarse_grain", "cost"),
     },
     "inertial_shear": {
         "rcp": _S2 + ("compression", "rcp"),

@@ -57,11 +57,14 @@ def run_rule(smk):
         raise RuleError(f"rule {name}: {type(exc).__name__}: {exc}") from exc
 
 
-def _perf(path, label, wall, steps, n_particles, threads):
-    write_json(path, {
+def _perf(path, label, wall, steps, n_particles, threads, cpu=None):
+    record = {
         "label": label, "wall_time_s": wall, "steps": steps, "particles": n_particles,
         "particle_steps_per_s": steps * n_particles / max(wall, 1e-12), "threads": threads,
-    })
+    }
+    if cpu is not None:
+        record["cpu_time_s"] = cpu
+    write_json(path, record)
 
 
 def _seed(master, *keys):
@@ -108,6 +111,35 @@ def plane_shear_packing(inputs, outputs, params, wildcards, log=None, threads=1)
     _perf(outputs["perf"], "plane_shear_packing", time.perf_counter() - start, stats["steps"], snap.n, threads)
 
 
+def _plane_shear_shear(scene, cfg, packing, paper_velocity, logger):
+    """The shear run loop of S1: series every ``series_every`` steps, snapshots every
+    ``snapshot_every``; returns (simulation, series, snapshots, wall s, CPU s)."""
+    from .scenes import plane_shear as ps
+
+    sim = ps.shear_simulation(scene, packing, paper_velocity)
+    velocity = scene.plate_velocity(paper_velocity)
+    total = int(np.ceil(cfg["duration"] / sim.dt))
+    every, snap_every = cfg["series_every"], cfg["snapshot_every"]
+    if snap_every % every:
+        raise ValueError(f"plane_shear.snapshot_every ({snap_every}) must be a multiple of series_every ({every})")
+    logger.info("run V_s = %g m/s (plate %.4g m/s, nominal I = %.4g): %d grains, dt = %.4g s = t_c/%g, %d steps",
+                paper_velocity, velocity, scene.inertial_number(paper_velocity), packing.n, sim.dt,
+                sim.t_c / sim.dt, total)
+    progress = Progress(logger, f"plane_shear v{paper_velocity:g}", total, packing.n)
+    series, snapshots = {}, []
+    start, cpu = time.perf_counter(), time.process_time()
+    while sim.step < total:
+        if sim.step % snap_every == 0:
+            snapshots.append(sim.snapshot())
+        sim.run(min(every, total - sim.step))
+        for key, value in ps.series_sample(sim, scene, velocity).items():
+            series.setdefault(key, []).append(value)
+        progress.update(sim.step, sim.t)
+    snapshots.append(sim.snapshot())
+    progress.update(sim.step, sim.t, force=True)
+    return sim, series, snapshots, time.perf_counter() - start, time.process_time() - cpu
+
+
 @rule
 def plane_shear_run(inputs, outputs, params, wildcards, log=None, threads=1):
     """One S1 shear run at the paper's velocity ``wildcards['velocity']``: series and snapshots."""
@@ -118,28 +150,8 @@ def plane_shear_run(inputs, outputs, params, wildcards, log=None, threads=1):
     scene = ps.PlaneShear.from_config(cfg)
     paper_velocity = float(wildcards["velocity"])
     (packing,) = runfile.read_snapshots(inputs["packing"])
-    sim = ps.shear_simulation(scene, packing, paper_velocity)
+    sim, series, snapshots, wall, cpu = _plane_shear_shear(scene, cfg, packing, paper_velocity, logger)
     velocity = scene.plate_velocity(paper_velocity)
-    total = int(np.ceil(cfg["duration"] / sim.dt))
-    every, snap_every = cfg["series_every"], cfg["snapshot_every"]
-    if snap_every % every:
-        raise ValueError(f"plane_shear.snapshot_every ({snap_every}) must be a multiple of series_every ({every})")
-    logger.info("run V_s = %g m/s (plate %.4g m/s, nominal I = %.4g): %d grains, dt = %.4g s = t_c/%g, %d steps",
-                paper_velocity, velocity, scene.inertial_number(paper_velocity), packing.n, sim.dt,
-                sim.t_c / sim.dt, total)
-    progress = Progress(logger, f"plane_shear v{wildcards['velocity']}", total, packing.n)
-    series, snapshots = {}, []
-    start = time.perf_counter()
-    while sim.step < total:
-        if sim.step % snap_every == 0:
-            snapshots.append(sim.snapshot())
-        sim.run(min(every, total - sim.step))
-        for key, value in ps.series_sample(sim, scene, velocity).items():
-            series.setdefault(key, []).append(value)
-        progress.update(sim.step, sim.t)
-    snapshots.append(sim.snapshot())
-    progress.update(sim.step, sim.t, force=True)
-    wall = time.perf_counter() - start
     with atomic_h5(outputs["run"]) as h5:
         attach(h5, provenance(params, paper_velocity=paper_velocity, plate_velocity=velocity,
                               inertial_number=scene.inertial_number(paper_velocity), dt=sim.dt, t_c=sim.t_c,
@@ -149,7 +161,7 @@ def plane_shear_run(inputs, outputs, params, wildcards, log=None, threads=1):
         runfile.write_series(h5, series)
         for k, snap in enumerate(snapshots):
             runfile.write_snapshot(h5, k, snap)
-    _perf(outputs["perf"], f"plane_shear_run v{paper_velocity:g}", wall, sim.step, packing.n, threads)
+    _perf(outputs["perf"], f"plane_shear_run v{paper_velocity:g}", wall, sim.step, packing.n, threads, cpu=cpu)
 
 
 @rule
@@ -215,6 +227,27 @@ def plane_shear_rheology(inputs, outputs, params, wildcards, log=None, threads=1
     write_json(outputs["fits"], {"provenance": provenance(params), "fits": reports})
 
 
+def _plane_shear_transient(scene, snapshots, run_series, velocity, opts):
+    """Transient series and profiles of the snapshots of one S1 run, and its stages
+    (:func:`micromacro.scenes.plane_shear.transient_state`, ``detect_stages``)."""
+    from .scenes import plane_shear as ps
+
+    grid = ps.profile_grid(snapshots, scene.d, opts["spacing"])
+    edges = ps.layer_edges(snapshots[-1], scene.d)
+    rows, profiles, layers = [], [], []
+    for snap in snapshots:
+        scalars, prof, lay = ps.transient_state(snap, scene, velocity, grid, edges, opts)
+        rows.append(scalars)
+        profiles.append(prof)
+        layers.append(lay)
+    series = {k: np.array([r[k] for r in rows]) for k in ps.TRANSIENT_SCALARS}
+    series.update(ps.plate_friction(run_series, series["t"]))
+    series["eps_yy"] = (series["gap"] - series["gap"][0]) / series["gap"][0]
+    series["layers_vx"] = np.array(layers)
+    profiles = {key: np.array([p[key] for p in profiles]) for key in profiles[0]}
+    return series, profiles, grid, edges, ps.detect_stages(series["t"], series["dh_f"], series["exx_rate"])
+
+
 @rule
 def plane_shear_transient(inputs, outputs, params, wildcards, log=None, threads=1):
     """The transient of one S1 run, snapshot by snapshot (seed 002 figs. 2, 4–8): scalars, profiles,
@@ -228,31 +261,22 @@ def plane_shear_transient(inputs, outputs, params, wildcards, log=None, threads=
     scene = ps.PlaneShear.from_config(meta["params"]["scene"])
     velocity = meta["stats"]["plate_velocity"]
     snapshots = runfile.read_snapshots(inputs["run"])
-    grid = ps.profile_grid(snapshots, scene.d, opts["spacing"])
-    edges = ps.layer_edges(snapshots[-1], scene.d)
-    rows, profiles, layers = [], [], []
-    for snap in snapshots:
-        scalars, prof, lay = ps.transient_state(snap, scene, velocity, grid, edges, opts)
-        rows.append(scalars)
-        profiles.append(prof)
-        layers.append(lay)
-    series = {k: np.array([r[k] for r in rows]) for k in ps.TRANSIENT_SCALARS}
-    series.update(ps.plate_friction(runfile.read_series(inputs["run"]), series["t"]))
-    series["eps_yy"] = (series["gap"] - series["gap"][0]) / series["gap"][0]
-    stages = ps.detect_stages(series["t"], series["dh_f"], series["exx_rate"])
+    series, profiles, grid, edges, stages = _plane_shear_transient(scene, snapshots, runfile.read_series(inputs["run"]),
+                                                                   velocity, opts)
     logger.info("%d snapshots; stages %s", len(snapshots), stages)
     with atomic_h5(outputs["transient"]) as h5:
         attach(h5, provenance(params, paper_velocity=meta["stats"]["paper_velocity"], plate_velocity=velocity,
                               inertial_number=meta["stats"]["inertial_number"], **stages))
+        layers = series.pop("layers_vx")
         grp = h5.create_group("series")
         for key, value in series.items():
             create_dataset(grp, key, value)
         grp = h5.create_group("profiles")
         create_dataset(grp, "y", grid)
-        for key in profiles[0]:
-            create_dataset(grp, key, np.array([p[key] for p in profiles]))
+        for key, value in profiles.items():
+            create_dataset(grp, key, value)
         create_dataset(h5, "layers/edges", edges)
-        create_dataset(h5, "layers/vx", np.array(layers))
+        create_dataset(h5, "layers/vx", layers)
         grp = h5.create_group("polar")
         for k in ps.moments(series["t"], stages):
             sub = grp.create_group(f"{k:05d}")
@@ -577,6 +601,37 @@ def s2_stability(inputs, outputs, params, wildcards, log=None, threads=1):
 
 
 @rule
+def plane_shear_cost(inputs, outputs, params, wildcards, log=None, threads=1):
+    """One speed-vs-accuracy run of S1 (``plane_shear.cost.variants[wildcards['variant']]``): its own
+    packing and shear run at ``cost.velocity``, summarised by steady μ_e, a_c and the stage times;
+    CPU seconds of the shear run (and of the packing) go to the perf record."""
+    from .scenes import plane_shear as ps
+
+    logger = get_logger("plane_shear_cost", log)
+    name = wildcards["variant"]
+    cfg = ps.variant_config(params["scene"], params["scene"]["cost"]["variants"][name])
+    scene = ps.PlaneShear.from_config(cfg)
+    paper_velocity = params["scene"]["cost"]["velocity"]
+    seed = _seed(params["seed"], "plane_shear", "cost", name)
+    cpu = time.process_time()
+    sim, stats = ps.make_packing(scene, np.random.default_rng(seed), cfg["packing_time"])
+    cpu_packing = time.process_time() - cpu
+    packing = sim.snapshot()
+    logger.info("variant %s: packing %s (%.1f CPU s)", name, stats, cpu_packing)
+    sim, series, snapshots, wall, cpu_run = _plane_shear_shear(scene, cfg, packing, paper_velocity, logger)
+    series = {k: np.asarray(v) for k, v in series.items()}
+    transient, _, _, _, stages = _plane_shear_transient(scene, snapshots, series, scene.plate_velocity(paper_velocity),
+                                                        cfg["coarse_grain"])
+    t_from = cfg["coarse_grain"]["steady_from"] * transient["t"][-1]
+    summary = ps.cost_summary(transient, stages, t_from, cfg["height"])
+    logger.info("variant %s: %s", name, summary)
+    write_json(outputs["summary"], {"provenance": provenance(params, seed=seed, dt=sim.dt, t_c=sim.t_c, steps=sim.step),
+                                    "variant": name, "kappa": scene.kappa, "n_c": scene.n_c, "n_grains": stats["n_grains"],
+                                    "particle_steps": sim.step * packing.n, **summary})
+    _perf(outputs["perf"], f"plane_shear_cost {name}", wall, sim.step, packing.n, threads, cpu=cpu_run)
+
+
+@rule
 def s1_vs_paper(inputs, outputs, params, wildcards, log=None, threads=1):
     """``results/tables/s1_vs_paper.csv``: every number of REFERENCE §S1 beside the measured one."""
     import h5py
@@ -594,6 +649,15 @@ def s1_vs_paper(inputs, outputs, params, wildcards, log=None, threads=1):
     rows = ps.compare_with_paper(series, stages, pd.read_csv(inputs["table"]), fits, cfg["height"], t_from)
     with atomic_path(outputs["table"]) as tmp:
         pd.DataFrame(rows).to_csv(tmp, index=False, float_format="%.6g")
+
+
+@rule
+def s1_cost_accuracy(inputs, outputs, params, wildcards, log=None, threads=1):
+    """The S1 speed-vs-accuracy chart: cost variants and the default run against CPU seconds."""
+    from .figures import s1
+
+    s1.cost_accuracy(inputs["summaries"], inputs["perfs"], inputs["transient"], inputs["perf"], params["scene"],
+                     outputs["figure"])
 
 
 @rule

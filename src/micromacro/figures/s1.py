@@ -378,3 +378,47 @@ def fig12_network_velocities(table_path, run_paths, out_path):
     fig.suptitle("S1 steady network against V_s (seed 002 fig. 12)", fontsize=8)
     fig.tight_layout()
     save(fig, out_path)
+
+
+def cost_accuracy(summary_paths, perf_paths, transient_path, perf_path, scene_cfg, out_path):
+    """Speed against accuracy of S1 at one V_s: steady μ_e, steady a_c and the stage times scaled to
+    the paper's height, (96 d/H)² t, against the CPU seconds of the shear run, for the cost variants
+    (system size, κ, dt = t_c/n_c) and the default run; the paper's values dotted."""
+    from ..scenes import plane_shear as ps
+
+    points = []
+    for s_path, p_path in zip(summary_paths, perf_paths):
+        with open(s_path) as fh, open(p_path) as gh:
+            summary, perf = json.load(fh), json.load(gh)
+        points.append((summary["variant"], summary, perf))
+    tr = read_transient(transient_path)
+    with open(perf_path) as fh:
+        perf = json.load(fh)
+    default = ps.cost_summary(tr["series"], tr["stats"], scene_cfg["coarse_grain"]["steady_from"] * tr["series"]["t"][-1],
+                              scene_cfg["height"])
+    points.append((f"default H{scene_cfg['height']:g}", default, perf))
+    velocity = scene_cfg["cost"]["velocity"]
+    nominal_i = velocity / (ps.PAPER_HEIGHT * scene_cfg["grains"]["diameter"]) * scene_cfg["grains"]["diameter"] / np.sqrt(
+        scene_cfg["pressure"] / scene_cfg["grains"]["density"])
+    mu_s, mu_g, i0 = ps.PAPER_TABLE2["mu_e"]
+    fig, axes = new_figure(1, 3, width=3.0, height=2.7)
+    for name, summary, perf in points:
+        cpu = perf.get("cpu_time_s", perf["wall_time_s"] * perf["threads"])
+        marker = "*" if name.startswith("default") else "o"
+        for ax, key in ((axes[0, 0], "mu_e"), (axes[0, 1], "a_c")):
+            ax.errorbar(cpu, summary[key], yerr=summary[key + "_err"], fmt=marker, capsize=2, ms=6)
+            ax.annotate(name, (cpu, summary[key]), fontsize=5, xytext=(3, 3), textcoords="offset points")
+        ax = axes[0, 2]
+        ax.plot(cpu, summary["t_T_scaled"], "C0" + marker, ms=6)
+        ax.plot(cpu, summary["t_S_scaled"], "C3" + marker, ms=6)
+        ax.annotate(name, (cpu, summary["t_S_scaled"]), fontsize=5, xytext=(3, 3), textcoords="offset points")
+    axes[0, 0].axhline(mu_s + (mu_g - mu_s) / (i0 / nominal_i + 1), color="k", ls=":", lw=1, label="table 2 at nominal I")
+    axes[0, 1].axhline(0.32, color="k", ls=":", lw=1, label="seed 002 (V_s = 0.5)")
+    axes[0, 2].axhline(6.5, color="C0", ls=":", lw=1, label="paper $t_T$")
+    axes[0, 2].axhline(27.0, color="C3", ls=":", lw=1, label="paper $t_S$")
+    for ax, label in zip(axes[0], (r"steady $\mu_e$", r"steady $a_c$", r"$(96d/H)^2\,t$ (s): $t_T$ blue, $t_S$ red")):
+        ax.set(xscale="log", xlabel="CPU seconds (shear run)", ylabel=label)
+        ax.legend(fontsize=5)
+    fig.suptitle(f"S1 speed against accuracy at V_s = {velocity:g} m/s", fontsize=8)
+    fig.tight_layout()
+    save(fig, out_path)

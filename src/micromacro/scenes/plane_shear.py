@@ -530,3 +530,32 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
             rows.append(_row(f"table 2 {name} {label} (indicative 10 %)", value, params[key]["value"],
                              params[key].get("stderr") or np.nan, bound=0.1, relative=True))
     return rows
+
+
+# --------------------------------------------------------------------- cost against accuracy
+def variant_config(cfg, overrides):
+    """The ``plane_shear`` section with a cost variant's overrides (``height``, ``width`` in d,
+    ``duration`` in s, ``kappa``, ``n_c``) applied; a new dict."""
+    import copy
+
+    out = copy.deepcopy(cfg)
+    for key in ("height", "width", "duration"):
+        if key in overrides:
+            out[key] = overrides[key]
+    if "kappa" in overrides:
+        out["contact"]["kappa"] = overrides["kappa"]
+    if "n_c" in overrides:
+        out["integration"]["n_c"] = overrides["n_c"]
+    return out
+
+
+def cost_summary(series, stages, t_from, height_d):
+    """The accuracy side of the cost chart from one run's transient: steady μ_e and a_c (means over
+    t ≥ ``t_from`` with block errors), the stage times t_T, t_S (s) and the same scaled to the
+    paper's height by (96 d/H)², and the steady ε̇ᵉₓₓ."""
+    out = {"height_d": height_d, "t_T": stages["t_T"], "t_S": stages["t_S"],
+           "t_T_scaled": stages["t_T"] * (PAPER_HEIGHT / height_d) ** 2,
+           "t_S_scaled": stages["t_S"] * (PAPER_HEIGHT / height_d) ** 2}
+    for key in ("mu_e", "a_c", "exx_rate"):
+        out[key], out[key + "_err"] = steady_mean(series, key, t_from)
+    return out
