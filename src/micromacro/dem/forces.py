@@ -14,10 +14,11 @@ from numba import prange
 
 from micromacro.dem.boundaries import geom, image
 from micromacro.dem.contacts import as_tuples, law_2d, law_3d
-from micromacro.kernels import FASTMATH, N_CHUNKS, jit
+from micromacro.dem.flags import HOT
+from micromacro.kernels import N_CHUNKS, jit
 
 
-@jit(fastmath=FASTMATH)
+@jit(**HOT)
 def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     U = box.geo[1]
     rot = ps.om.shape[1] > 0
@@ -26,7 +27,8 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
     ovmax = -np.inf
-    for i in range(nl.chunk[c], nl.chunk[c + 1]):
+    for i_ in range(nl.chunk[c], nl.chunk[c + 1]):
+        i = np.uint64(i_)
         xi = ps.x[i, 0]
         yi = ps.x[i, 1]
         ri = ps.radius[i]
@@ -37,8 +39,9 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
         fxi = 0.0
         fyi = 0.0
         ti = 0.0
-        for p in range(nl.start[i], nl.start[i + 1]):
-            j = nl.j[p]
+        for p_ in range(nl.start[i], nl.start[i + 1]):
+            p = np.uint64(p_)
+            j = np.uint64(nl.j[p])
             dx, dy, dz, s = image(ps.x[j, 0] - xi, ps.x[j, 1] - yi, 0.0, g)
             rj = ps.radius[j]
             rs = ri + rj
@@ -89,7 +92,7 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     return ovmax
 
 
-@jit(fastmath=FASTMATH)
+@jit(**HOT)
 def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     U = box.geo[1]
     rot = ps.om.shape[1] > 0
@@ -98,7 +101,8 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
     ovmax = -np.inf
-    for i in range(nl.chunk[c], nl.chunk[c + 1]):
+    for i_ in range(nl.chunk[c], nl.chunk[c + 1]):
+        i = np.uint64(i_)
         xi = ps.x[i, 0]
         yi = ps.x[i, 1]
         zi = ps.x[i, 2]
@@ -121,8 +125,9 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
         txi = 0.0
         tyi = 0.0
         tzi = 0.0
-        for p in range(nl.start[i], nl.start[i + 1]):
-            j = nl.j[p]
+        for p_ in range(nl.start[i], nl.start[i + 1]):
+            p = np.uint64(p_)
+            j = np.uint64(nl.j[p])
             dx, dy, dz, s = image(ps.x[j, 0] - xi, ps.x[j, 1] - yi, ps.x[j, 2] - zi, g)
             rj = ps.radius[j]
             rs = ri + rj

@@ -24,13 +24,14 @@ from numba import prange
 
 from micromacro.dem.boundaries import flat_wall_force, outside, wgeom, wrap
 from micromacro.dem.contacts import as_tuples
+from micromacro.dem.flags import HOT
 from micromacro.kernels import FASTMATH, N_CHUNKS, jit
 
 FLAG_BLOWUP = 1
 FLAG_OUTSIDE = 2
 
 
-@jit(fastmath=FASTMATH)
+@jit(**HOT)
 def _drift_range(ps, ws, grav, dt, w, lim2, i0, i1, glued):
     """Kick + drift + wrap of grains i0..i1-1 (glued ones only if ``glued``). Returns (flag, max |disp|^2)."""
     dim = ps.x.shape[1]
@@ -40,7 +41,8 @@ def _drift_range(ps, ws, grav, dt, w, lim2, i0, i1, glued):
     bad = 0
     # displacement about the Lees-Edwards streaming profile (w[11] = le_rate, w[12] = y_mid)
     aff = w[13] != 0.0
-    for i in range(i0, i1):
+    for i_ in range(i0, i1):
+        i = np.uint64(i_)
         g = ps.group[i]
         s = 0.0
         if g < 0:
@@ -168,7 +170,7 @@ def finish_step(ps, fl, ws, box, grav, dt, fbuf, tbuf, model, par, record, ovf, 
             dmax[c] = 0.0
 
 
-@jit(fastmath=FASTMATH)
+@jit(**HOT)
 def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, record, mo):
     n, dim = ps.x.shape
     dr = ps.om.shape[1]
@@ -184,7 +186,8 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
     for k in range(nf):
         for d in range(dim):
             fl.part[c, k, d] = 0.0
-    for i in range(i0, i1):
+    for i_ in range(i0, i1):
+        i = np.uint64(i_)
         f0 = 0.0
         f1 = 0.0
         f2 = 0.0

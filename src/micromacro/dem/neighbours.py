@@ -221,7 +221,7 @@ def sort_and_extract(ps, nl, fl, box, t):
     return npairs
 
 
-@jit()
+@jit(error_model="numpy")
 def build_list(ps, nl, box, off):
     """Write the half Verlet list and restore the carried history.
 
