@@ -363,9 +363,12 @@ def make_packing(scene, rng, opts, progress=lambda record: None):
     group = np.full(n, -1, np.int32)
     group[x[:, 1] < band] = packing.BOTTOM
     group[x[:, 1] >= length[1] - band] = packing.TOP
-    snap = Snapshot(t=0.0, x=x, v=np.zeros_like(x), omega=np.zeros((n, 0)), radius=radius, mass=None, group=group,
+    snap = Snapshot(t=0.0, x=x, v=np.zeros_like(x), omega=np.zeros((n, 0)), radius=radius,
+                    mass=scene.density * grain_area(radius), group=group,
                     contacts=None, box_lo=np.array([0.0, -scene.d]), box_hi=np.array([length[0], 1.5 * length[1]]),
                     periodic=np.array([True, False]))
+    snap = packing.cell_simulation(snap, scene.density, scene.contact_model(), (0.0, 0.0), n_c=scene.n_c,
+                                   skin=scene.skin, max_overlap=scene.max_overlap).snapshot()  # with its contacts
     stats = {"n_grains": int(np.sum(group < 0)), "n_wall": [int(np.sum(group == k)) for k in (packing.BOTTOM, packing.TOP)],
              "height_d": packing.wall_gap(snap) / scene.d, "width_d": length[0] / scene.d, "nu": records[-1]["nu"],
              "p": records[-1]["p"], "steps": records[-1]["steps"]}
