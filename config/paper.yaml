@@ -42,3 +42,49 @@ plane_shear:              # scene S1 as published
       H48: {height: 48, width: 100, duration: 10.0}                 # half the paper's cell, t ~ H^2
       H96_k1e3: {kappa: 1.0e+3}                                     # 10x softer, paper cell
       H96_n25: {n_c: 25}                                            # dt = t_c/25, paper cell
+
+inertial_shear:           # scene S2 as published (seed 004, disks): ~1e12 particle-steps in a soft DEM
+  enabled: true           # build its figures and tables
+  grains:
+    diameter: 1.0e-3      # mean diameter d (m); D in [D_min, 2 D_min] = [0.72 d, 1.44 d]
+    size_ratio: 2.0       # D_max/D_min
+    density: 2210.0       # rho (kg/m^3)
+  contact:
+    kappa: 1.0e+4         # rigid limit (the paper: rigid contact dynamics)
+    restitution: 0.05     # the paper's e = 0
+  integration:
+    n_c: 25               # dt = t_c/25
+    skin: 0.2             # Verlet skin (d)
+    max_overlap: 0.1      # stability guard
+  coarse_grain:
+    kernel: gaussian      # truncated Gaussian
+    width: 0.5            # w (d)
+    spacing: 0.5          # grid spacing (d)
+    steady_from: 0.4      # steady window: the last 60 % of each run
+    blocks: 10            # block averages
+  width: 200              # L = 200 d
+  height: 70              # H/d: 15 000 grains in 200 d x (H + 3 d) at nu = 0.84
+  wall_thickness: 3       # glued layers 3 d thick
+  pressure: 50.0          # sigma_yy (Pa)
+  compression:            # isotropic frictionless compression (packing and RCP)
+    start: 0.4            # random start
+    strain: 4.0e-3        # largest linear strain per stage
+    fine: 0.5             # smallest strain per stage x kappa
+    relax: 10             # relaxation cycle (t_c)
+    cycles: 20            # most cycles per stage
+    stop: 2.0             # up to p = 2 sigma_yy
+    max_stages: 20000     # give up after this many stages
+  rcp:
+    samples: 4            # independent samples
+    grains: 15000         # the paper's number of grains
+  inertial_numbers: [0.2, 0.1, 0.05, 0.02, 0.01, 3.0e-3, 1.0e-3, 3.0e-4, 1.0e-4, 3.0e-5, 1.0e-5, 6.2e-6]
+  strain: 4.0             # strain 4 at small I ...
+  min_time: 200           # ... to 50 at I = 0.25 (200 tau)
+  samples: 2000           # series samples per run
+  snapshots: 100          # snapshots with contacts per run
+  probe:                  # stability at one small I
+    inertial_number: 1.0e-3
+    strain: 2.0
+    kappas: [1.0e+2, 1.0e+3, 1.0e+4, 1.0e+5]
+    n_cs: [2, 3, 5, 10, 50]
+    restitutions: [0.01, 0.2]
