@@ -45,6 +45,7 @@ plane_shear:              # scene S1: 2D plane shear of frictional disks (seed 0
 
 inertial_shear:           # scene S2: inertial shear of frictionless disks between glued-grain walls (seed 004)
   enabled: true           # build its figures and tables in `rule all`
+  threads: 1              # one thread per run, two runs at once (small cells)
   grains:
     diameter: 1.0e-3      # mean diameter d (m); D in [D_min, 2 D_min], equal area per diameter class
     size_ratio: 2.0       # D_max/D_min

@@ -45,6 +45,7 @@ plane_shear:              # scene S1 as published
 
 inertial_shear:           # scene S2 as published (seed 004, disks): ~1e12 particle-steps in a soft DEM
   enabled: true           # build its figures and tables
+  threads: 2              # threads per run (paper-scale cells are large)
   grains:
     diameter: 1.0e-3      # mean diameter d (m); D in [D_min, 2 D_min] = [0.72 d, 1.44 d]
     size_ratio: 2.0       # D_max/D_min

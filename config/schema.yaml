@@ -110,6 +110,7 @@ properties:
     default: {}
     properties:
       enabled: {type: boolean, default: true, description: "build this scene's figures and tables in rule all"}
+      threads: {type: integer, minimum: 1, default: 1, description: "threads per S2 simulation rule: its cells of ~500 grains run fastest on one thread each, several rules at once"}
       grains:
         type: object
         additionalProperties: false

@@ -41,6 +41,7 @@ plane_shear:              # scene S1 at a toy size
 
 inertial_shear:           # scene S2 at a toy size
   enabled: true           # build its figures and tables in `rule all`
+  threads: 1              # one thread per run, two runs at once (small cells)
   grains:
     diameter: 1.0e-3      # mean diameter d (m); D in [D_min, 2 D_min], equal area per diameter class
     size_ratio: 2.0       # D_max/D_min

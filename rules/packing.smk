@@ -31,7 +31,7 @@ rule inertial_shear_packing:
         "results/logs/packings/inertial_shear.log",
     benchmark:
         "results/benchmarks/packings/inertial_shear.tsv"
-    threads: config["threads"]
+    threads: IS["threads"]
     resources:
         mem_mb=2000,
         runtime=60,
@@ -50,7 +50,7 @@ rule inertial_shear_rcp:
         "results/logs/packings/inertial_shear_rcp.log",
     benchmark:
         "results/benchmarks/packings/inertial_shear_rcp.tsv"
-    threads: config["threads"]
+    threads: IS["threads"]
     resources:
         mem_mb=2000,
         runtime=60,

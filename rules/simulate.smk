@@ -33,7 +33,7 @@ rule inertial_shear_run:
         "results/logs/runs/inertial_shear/I{inertial}.log",
     benchmark:
         "results/benchmarks/runs/inertial_shear/I{inertial}.tsv"
-    threads: config["threads"]
+    threads: IS["threads"]
     resources:
         mem_mb=4000,
         runtime=240,
@@ -53,7 +53,7 @@ rule inertial_shear_probe:
         "results/logs/runs/inertial_shear/probes/k{kappa}_n{nc}_e{e}.log",
     benchmark:
         "results/benchmarks/runs/inertial_shear/probes/k{kappa}_n{nc}_e{e}.tsv"
-    threads: config["threads"]
+    threads: IS["threads"]
     resources:
         mem_mb=2000,
         runtime=120,
