@@ -1,0 +1,102 @@
+"""S1 analyses on cases with a known answer: layers, DH_F, stage detection, plate friction, the
+comparison table's verdicts, cost variants."""
+import numpy as np
+import pandas as pd
+import pytest
+
+from micromacro.io.snapshot import Snapshot
+from micromacro.scenes import plane_shear as ps
+
+
+def _column(vx_of_y, height=10, d=1.0):
+    """Free grains one per layer centre between bonded plate disks at y = 0 and y = height."""
+    y = np.arange(height) + 1.0
+    x = np.column_stack([np.zeros(height), y])
+    plates = np.array([[0.0, 0.5], [0.0, height + 1.5]])
+    pos = np.vstack([x, plates])
+    v = np.zeros_like(pos)
+    v[:height, 0] = vx_of_y(y)
+    n = len(pos)
+    return Snapshot(t=0.0, x=pos, v=v, omega=np.zeros((n, 1)), radius=np.full(n, d / 2), mass=np.ones(n),
+                    group=np.array([-1] * height + [0, 1], np.int32), contacts=None, box_lo=np.array([-5.0, -1.0]),
+                    box_hi=np.array([5.0, 20.0]), periodic=np.array([True, False]))
+
+
+def test_layers_and_flowing_fraction_of_a_known_profile():
+    """Vₓ = V (y − 5)/5 above y = 5, zero below: half the layers (those above 5.05, 1 % of V) flow."""
+    snap = _column(lambda y: np.clip((y - 5.0) / 5.0, 0.0, None))
+    edges = ps.layer_edges(snap, 1.0)
+    assert np.allclose(np.diff(edges), 1.0) and len(edges) == 11
+    layers = ps.layer_means(snap, edges, snap.v[:, 0])
+    assert np.allclose(layers, np.clip((np.arange(10) + 1.0 - 5.0) / 5.0, 0.0, None))
+    assert ps.flowing_fraction(layers, 1.0) == pytest.approx(0.5)
+    assert ps.flowing_fraction(np.full(4, 0.011), 1.0) == 1.0 and ps.flowing_fraction(np.full(4, 0.009), 1.0) == 0.0
+    assert ps.flowing_fraction(np.array([np.nan, 1.0]), 1.0) == 0.5
+
+
+def test_stage_detection_on_a_synthetic_history():
+    """DH_F reaches 1 at t = 2; ε̇ relaxes as 1 − exp(−t/τ), within 5 % of 1 from t = τ ln 20."""
+    t = np.linspace(0, 30, 3001)
+    dh_f = np.minimum(t / 2.0, 1.0)
+    tau = 4.0
+    exx = 1 - np.exp(-t / tau)
+    stages = ps.detect_stages(t, dh_f, exx, window=1)
+    assert stages["t_T"] == pytest.approx(2.0, abs=0.011)
+    assert stages["t_S"] == pytest.approx(tau * np.log(20), abs=0.3)
+    assert stages["ordered"] and stages["plateau"] == pytest.approx(np.mean(exx[-750:]))
+
+
+def test_stage_detection_reports_missing_stages():
+    t = np.linspace(0, 1, 100)
+    stages = ps.detect_stages(t, np.full(100, 0.5), t)
+    assert np.isnan(stages["t_T"]) and not stages["ordered"]
+
+
+def test_plate_friction_averages_between_snapshots():
+    series = {"t": np.arange(1.0, 11.0), "sigma_n": np.full(10, 2.0), "sigma_t": np.arange(1.0, 11.0)}
+    out = ps.plate_friction(series, np.array([1.0, 5.0, 10.0]))
+    assert np.allclose(out["sigma_t"], [1.0, 3.5, 8.0])  # samples (1), (2..5), (6..10)
+    assert np.allclose(out["mu_prime"], out["sigma_t"] / 2.0)
+
+
+def test_comparison_rows_and_verdicts():
+    row = ps._row("x", 1.0, 1.04, bound=0.05)
+    assert row["ok"] is True and row["bound"] == "0.05"
+    assert ps._row("x", 1.0, 1.2, uncertainty=0.11, bound=0.05)["ok"] is True  # statistical error wins
+    assert ps._row("x", 0.3, 0.34, bound=0.1, relative=True)["ok"] is False
+    assert ps._row("x", 6.5, 3.0)["ok"] == ""
+
+
+def test_compare_with_paper_covers_the_reference_numbers():
+    n = 40
+    t = np.linspace(0, 2, n)
+    series = {"t": t, "exx_rate": np.full(n, 1.0), "eps_yy": np.full(n, 0.05), "Z": np.full(n, 2.3),
+              "R_s": np.full(n, 0.37), "B_s": np.full(n, 0.73), "a_c": np.full(n, 0.32), "a_n": np.full(n, 0.24),
+              "a_t": np.full(n, 0.06), "mu_prime": np.full(n, 0.3), "mu_e": np.full(n, 0.3), "mu_star": np.full(n, 0.3)}
+    stages = {"t_T": 0.4, "t_S": 1.4, "ordered": True}
+    law = lambda i, p: p[0] + (p[1] - p[0]) / (p[2] / i + 1)  # noqa: E731
+    I = np.array([0.033, 0.07, 0.13])
+    steady = pd.DataFrame({"V_s": [0.5, 1.0, 2.0], "I": I, "mu_e": law(I, ps.PAPER_TABLE2["mu_e"]),
+                           "a_c": [0.34, 0.4, 0.47], "a_n": [0.23, 0.26, 0.3], "a_t": [0.06, 0.07, 0.09]})
+    for key in ("a_c", "a_n", "a_t", "I", "mu_e"):
+        steady[key + "_err"] = 0.0
+    fits = {name: {"params": {k: {"value": v, "stderr": None} for k, v in zip(("mu_s", "mu_2", "I0"), p)}}
+            for name, p in ps.PAPER_TABLE2.items()}
+    rows = pd.DataFrame(ps.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
+    assert list(rows.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok"]
+    bounded = rows[rows["ok"] != ""]
+    failed = bounded[bounded["ok"] != True]  # noqa: E712
+    # constant series: the initial values are the steady ones, and mu' never exceeds mu_e
+    assert list(failed["quantity"]) == ["Z initial (indicative 10 %)", "B_f^s initial (indicative 0.03)",
+                                        "a_c initial",
+                                        "fraction of T+A snapshots with mu' > mu_e (indicative 0.5)"]
+    scaled = rows.set_index("quantity").loc["t_T x (96 d/H)^2 (s)", "measured"]
+    assert scaled == pytest.approx(0.4 * 16)
+    assert (rows["quantity"].str.startswith("table 2")).sum() == 9
+
+
+def test_variant_config_applies_overrides_only():
+    cfg = {"height": 20, "width": 40, "duration": 2.5, "contact": {"kappa": 1e4}, "integration": {"n_c": 50}}
+    out = ps.variant_config(cfg, {"height": 12, "kappa": 1e3})
+    assert out["height"] == 12 and out["width"] == 40 and out["contact"]["kappa"] == 1e3
+    assert out["integration"]["n_c"] == 50 and cfg["height"] == 20 and cfg["contact"]["kappa"] == 1e4
