@@ -94,7 +94,10 @@ def run_lammps(lmp, name, sim, steps, nproc, workdir):
     rows = re.findall(r"^\s*(\d+)\s+([-0-9.eE+]+)\s+([-0-9.eE+]+)\s+([-0-9.eE+]+)\s*$", log, re.M)
     vals = np.array([[float(a) for a in r[1:]] for r in rows[1:]]) if len(rows) > 1 else np.full((1, 3), np.nan)
     p, mu, z = vals.mean(axis=0)
-    return {"rate": int(natoms) * int(nst) / float(wall), "wall": float(wall), "procs": int(procs), "p": p, "mu": mu, "Z": z}
+    cpu = re.findall(r"([0-9.]+)% CPU use", log)
+    cpu = float(cpu[-1]) / 100.0 if cpu else 1.0
+    return {"rate": int(natoms) * int(nst) / float(wall), "wall": float(wall), "procs": int(procs), "p": p, "mu": mu, "Z": z,
+            "cpu_frac": cpu}
 
 
 def main(argv=None):
@@ -124,6 +127,11 @@ def main(argv=None):
             print(f"{name}: LAMMPS {lm['rate']:.4g} particle-steps/s (p={lm['p']:.2f} mu={lm['mu']:.3f} Z={lm['Z']:.2f}) | "
                   f"micromacro {ours['rate']:.4g} (p={ours['p']:.2f} mu={ours['mu']:.3f} Z={ours['Z']:.2f}) | "
                   f"ratio {ours['rate'] / lm['rate']:.2f}", flush=True)
+            if a.np == 1 and numba.get_num_threads() == 1:
+                # on a shared machine: the same figures per CPU second (both single-threaded)
+                lm_cpu = lm["rate"] / lm["cpu_frac"]
+                our_cpu = ours["n"] * ours["steps"] / ours["cpu"]
+                print(f"{name}: per CPU second: LAMMPS {lm_cpu:.4g}, micromacro {our_cpu:.4g}, ratio {our_cpu / lm_cpu:.2f}")
     return 0
 
 

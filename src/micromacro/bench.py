@@ -88,12 +88,12 @@ def time_scene(name, steps, strain=2.0, fresh=False, log=print):
     checks = []
     every = max(steps // 10, 1)
     b0 = sim.n_builds
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     sim.run(steps, every=every, callback=lambda s: checks.append(state_check(s)))
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     p, mu, z = np.mean(checks, axis=0)
     return {"scene": name, "n": sim.n, "steps": steps, "wall": wall, "rate": sim.n * steps / wall, "p": p, "mu": mu,
-            "Z": z, "builds": sim.n_builds - b0}
+            "Z": z, "builds": sim.n_builds - b0, "cpu": cpu}
 
 
 def main(argv=None):
@@ -122,7 +122,7 @@ def main(argv=None):
         r = time_scene(name, steps, strain, a.fresh)
         results[name] = r
         print(f"{name}: N={r['n']} steps={r['steps']} wall={r['wall']:.2f}s particle-steps/s={r['rate']:.4g} "
-              f"p={r['p']:.2f} mu={r['mu']:.3f} Z={r['Z']:.2f} builds={r['builds']}", flush=True)
+              f"p={r['p']:.2f} mu={r['mu']:.3f} Z={r['Z']:.2f} builds={r['builds']} cpu={r['cpu']:.2f}s", flush=True)
     if "R2-4000" in results:
         print(f"particle-steps/s: {results['R2-4000']['rate']:.4g}")
     return 0

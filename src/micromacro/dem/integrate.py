@@ -32,8 +32,12 @@ FLAG_OUTSIDE = 2
 
 
 @jit(**HOT)
-def _drift_range(ps, ws, grav, dt, w, lim2, i0, i1, glued):
-    """Kick + drift + wrap of grains i0..i1-1 (glued ones only if ``glued``). Returns (flag, max |disp|^2)."""
+def _drift_range(ps, grav, dt, w, lim2, i0, i1):
+    """Kick + drift + wrap of the free grains among i0..i1-1. Returns (flag, max |disp|^2).
+
+    Straight-line code per dimension (a loop over a run-time ``dim`` cost 3x more); every drift
+    of a free grain goes through this one function, so results do not depend on chunking.
+    """
     dim = ps.x.shape[1]
     dr = ps.om.shape[1]
     hdt = 0.5 * dt
@@ -41,49 +45,58 @@ def _drift_range(ps, ws, grav, dt, w, lim2, i0, i1, glued):
     bad = 0
     # displacement about the Lees-Edwards streaming profile (w[11] = le_rate, w[12] = y_mid)
     aff = w[13] != 0.0
+    rate = w[11]
+    ymid = w[12]
+    x, v, f, disp, om, tq = ps.x, ps.v, ps.f, ps.disp, ps.om, ps.tq
+    g0 = grav[0]
+    g1 = grav[1]
+    g2 = grav[2] if dim == 3 else 0.0
+    walled = w[6] == 0.0 or w[7] == 0.0 or (dim == 3 and w[8] == 0.0)  # a non-periodic axis
     for i_ in range(i0, i1):
         i = np.uint64(i_)
-        g = ps.group[i]
-        s = 0.0
-        if g < 0:
-            im = ps.invm[i]
-            y0 = ps.x[i, 1]
-            for d in range(dim):
-                vd = ps.v[i, d] + hdt * (ps.f[i, d] * im + grav[d])
-                ps.v[i, d] = vd
-                ps.x[i, d] += dt * vd
-                ps.disp[i, d] += dt * vd
-                s += vd * vd
-            if aff:
-                ps.disp[i, 0] -= dt * w[11] * (0.5 * (y0 + ps.x[i, 1]) - w[12])
-            ii = ps.invI[i]
-            for d in range(dr):
-                ps.om[i, d] += hdt * ps.tq[i, d] * ii
-        elif glued:
-            for d in range(dim):
-                vd = ws.vel[g, d]
-                ps.v[i, d] = vd
-                ps.x[i, d] += dt * vd
-                ps.disp[i, d] += dt * vd
-                s += vd * vd
-            for d in range(dr):
-                ps.om[i, d] = 0.0
-        else:
+        if ps.group[i] >= 0:
             continue
+        im = ps.invm[i]
+        vx = v[i, 0] + hdt * (f[i, 0] * im + g0)
+        vy = v[i, 1] + hdt * (f[i, 1] * im + g1)
+        y0 = x[i, 1]
+        x0 = x[i, 0] + dt * vx
+        x1 = y0 + dt * vy
+        d0 = disp[i, 0] + dt * vx
+        d1 = disp[i, 1] + dt * vy
+        if aff:
+            d0 -= dt * rate * (0.5 * (y0 + x1) - ymid)
+        s = vx * vx + vy * vy
+        q = d0 * d0 + d1 * d1
+        if dim == 3:
+            vz = v[i, 2] + hdt * (f[i, 2] * im + g2)
+            x2 = x[i, 2] + dt * vz
+            d2 = disp[i, 2] + dt * vz
+            s += vz * vz
+            q += d2 * d2
+            v[i, 2] = vz
+            disp[i, 2] = d2
+        else:
+            x2 = 0.0
+        if dr > 0:
+            ii = ps.invI[i]
+            om[i, 0] += hdt * tq[i, 0] * ii
+            if dr == 3:
+                om[i, 1] += hdt * tq[i, 1] * ii
+                om[i, 2] += hdt * tq[i, 2] * ii
         if not (s <= lim2):
             bad = FLAG_BLOWUP
-        x2 = ps.x[i, 2] if dim == 3 else 0.0
-        x0, x1, x2, vx = wrap(ps.x[i, 0], ps.x[i, 1], x2, ps.v[i, 0], w)
-        ps.x[i, 0] = x0
-        ps.x[i, 1] = x1
+        x0, x1, x2, vx = wrap(x0, x1, x2, vx, w)
+        x[i, 0] = x0
+        x[i, 1] = x1
         if dim == 3:
-            ps.x[i, 2] = x2
-        ps.v[i, 0] = vx
-        if bad == 0 and outside(x0, x1, x2, w, dim):
+            x[i, 2] = x2
+        v[i, 0] = vx
+        v[i, 1] = vy
+        disp[i, 0] = d0
+        disp[i, 1] = d1
+        if walled and bad == 0 and outside(x0, x1, x2, w, dim):
             bad = FLAG_OUTSIDE
-        q = 0.0
-        for d in range(dim):
-            q += ps.disp[i, d] * ps.disp[i, d]
         if q > m:
             m = q
     return bad, m
@@ -96,9 +109,10 @@ def first_half(ps, box, ws, grav, dt, off, flags, dmax):
     vlim = 0.5 * box.geo[2] / dt
     w = wgeom(box, off)
     for c in prange(N_CHUNKS):
-        bad, m = _drift_range(ps, ws, grav, dt, w, vlim * vlim, (c * n) // N_CHUNKS, ((c + 1) * n) // N_CHUNKS, True)
+        bad, m = _drift_range(ps, grav, dt, w, vlim * vlim, (c * n) // N_CHUNKS, ((c + 1) * n) // N_CHUNKS)
         flags[c] = bad
         dmax[c] = m
+    move_glued(ps, ws, box, dt, off, flags, dmax)
 
 
 @jit(fastmath=FASTMATH)
@@ -162,7 +176,7 @@ def finish_step(ps, fl, ws, box, grav, dt, fbuf, tbuf, model, par, record, ovf, 
         i1 = ((c + 1) * n) // N_CHUNKS
         ovf[c] = _finish_range(c, i0, i1, ps, fl, ws, grav, 0.5 * dt, fbuf, tbuf, model, par, dt, record, box.geo[3])
         if advance:
-            bad, m = _drift_range(ps, ws, grav, dt, w, vlim * vlim, i0, i1, False)
+            bad, m = _drift_range(ps, grav, dt, w, vlim * vlim, i0, i1)
             flags[c] = bad
             dmax[c] = m
         else:
@@ -180,38 +194,52 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
     rot = dr > 0
     ids, pr = as_tuples(model, par)
     ovm = -np.inf
+    f, tq, v, om = ps.f, ps.tq, ps.v, ps.om
     for k in range(nw):
         for d in range(dim):
             ws.part[c, k, d] = 0.0
     for k in range(nf):
         for d in range(dim):
             fl.part[c, k, d] = 0.0
+    # 1. merge the chunk buffers in chunk order
     for i_ in range(i0, i1):
         i = np.uint64(i_)
         f0 = 0.0
         f1 = 0.0
-        f2 = 0.0
-        t0 = 0.0
-        t1 = 0.0
-        t2 = 0.0
         for cc in range(N_CHUNKS):
             f0 += fbuf[cc, i, 0]
             f1 += fbuf[cc, i, 1]
             fbuf[cc, i, 0] = 0.0
             fbuf[cc, i, 1] = 0.0
-            if dim == 3:
+        f[i, 0] = f0
+        f[i, 1] = f1
+        if dim == 3:
+            f2 = 0.0
+            for cc in range(N_CHUNKS):
                 f2 += fbuf[cc, i, 2]
                 fbuf[cc, i, 2] = 0.0
-            if dr >= 1:
+            f[i, 2] = f2
+        if dr >= 1:
+            t0 = 0.0
+            for cc in range(N_CHUNKS):
                 t0 += tbuf[cc, i, 0]
                 tbuf[cc, i, 0] = 0.0
+            tq[i, 0] = t0
             if dr == 3:
-                t1 += tbuf[cc, i, 1]
-                t2 += tbuf[cc, i, 2]
-                tbuf[cc, i, 1] = 0.0
-                tbuf[cc, i, 2] = 0.0
-        for k in range(nf):
-            a = fl.axis[k]
+                t1 = 0.0
+                t2 = 0.0
+                for cc in range(N_CHUNKS):
+                    t1 += tbuf[cc, i, 1]
+                    t2 += tbuf[cc, i, 2]
+                    tbuf[cc, i, 1] = 0.0
+                    tbuf[cc, i, 2] = 0.0
+                tq[i, 1] = t1
+                tq[i, 2] = t2
+    # 2. flat walls
+    for k in range(nf):
+        a = fl.axis[k]
+        for i_ in range(i0, i1):
+            i = np.uint64(i_)
             h = (ps.x[i, a] - fl.pos[k]) * fl.side[k]
             r = ps.radius[i]
             if h >= r:
@@ -225,8 +253,8 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
             h1 = fl.hist[k, i, 1] if hd == 3 else 0.0
             h2 = fl.hist[k, i, 2] if hd == 3 else 0.0
             a0, a1, a2, b0, b1, b2, h0, h1, h2 = flat_wall_force(
-                a, fl.side[k], h, r, ps.mass[i], ps.v[i, 0], ps.v[i, 1], ps.v[i, 2] if dim == 3 else 0.0,
-                ps.om[i, 0] if rot else 0.0, ps.om[i, 1] if dr == 3 else 0.0, ps.om[i, 2] if dr == 3 else 0.0,
+                a, fl.side[k], h, r, ps.mass[i], v[i, 0], v[i, 1], v[i, 2] if dim == 3 else 0.0,
+                om[i, 0] if rot else 0.0, om[i, 1] if dr == 3 else 0.0, om[i, 2] if dr == 3 else 0.0,
                 h0, h1, h2, ids, pr, dt, dim)
             if hd > 0:
                 fl.hist[k, i, 0] = h0
@@ -238,44 +266,43 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
                 fl.pf[k, i, 1] = -a1
                 if dim == 3:
                     fl.pf[k, i, 2] = -a2
-            f0 += a0
-            f1 += a1
-            f2 += a2
-            t0 += b0
-            t1 += b1
-            t2 += b2
+            f[i, 0] += a0
+            f[i, 1] += a1
             fl.part[c, k, 0] -= a0
             fl.part[c, k, 1] -= a1
             if dim == 3:
+                f[i, 2] += a2
                 fl.part[c, k, 2] -= a2
+            if dr >= 1:
+                tq[i, 0] += b0
+                if dr == 3:
+                    tq[i, 1] += b1
+                    tq[i, 2] += b2
             q = (r - h) - mo * 2.0 * r
             if q > ovm:
                 ovm = q
-        ps.f[i, 0] = f0
-        ps.f[i, 1] = f1
-        if dim == 3:
-            ps.f[i, 2] = f2
-        if dr >= 1:
-            ps.tq[i, 0] = t0
-        if dr == 3:
-            ps.tq[i, 1] = t1
-            ps.tq[i, 2] = t2
+    # 3. second half kick (free grains) and the force on each rigid wall
+    g0 = grav[0]
+    g1 = grav[1]
+    g2 = grav[2] if dim == 3 else 0.0
+    for i_ in range(i0, i1):
+        i = np.uint64(i_)
         g = ps.group[i]
         if g < 0:
             im = ps.invm[i]
-            ps.v[i, 0] += hdt * (f0 * im + grav[0])
-            ps.v[i, 1] += hdt * (f1 * im + grav[1])
+            v[i, 0] += hdt * (f[i, 0] * im + g0)
+            v[i, 1] += hdt * (f[i, 1] * im + g1)
             if dim == 3:
-                ps.v[i, 2] += hdt * (f2 * im + grav[2])
+                v[i, 2] += hdt * (f[i, 2] * im + g2)
             if dr >= 1:
                 ii = ps.invI[i]
-                ps.om[i, 0] += hdt * t0 * ii
+                om[i, 0] += hdt * tq[i, 0] * ii
                 if dr == 3:
-                    ps.om[i, 1] += hdt * t1 * ii
-                    ps.om[i, 2] += hdt * t2 * ii
+                    om[i, 1] += hdt * tq[i, 1] * ii
+                    om[i, 2] += hdt * tq[i, 2] * ii
         else:
-            ws.part[c, g, 0] += f0
-            ws.part[c, g, 1] += f1
+            ws.part[c, g, 0] += f[i, 0]
+            ws.part[c, g, 1] += f[i, 1]
             if dim == 3:
-                ws.part[c, g, 2] += f2
+                ws.part[c, g, 2] += f[i, 2]
     return ovm
