@@ -370,7 +370,7 @@ def make_packing(scene, rng, opts, progress=lambda record: None):
     snap = packing.cell_simulation(snap, scene.density, scene.contact_model(), (0.0, 0.0), n_c=scene.n_c,
                                    skin=scene.skin, max_overlap=scene.max_overlap).snapshot()  # with its contacts
     stats = {"n_grains": int(np.sum(group < 0)), "n_wall": [int(np.sum(group == k)) for k in (packing.BOTTOM, packing.TOP)],
-             "height_d": packing.wall_gap(snap) / scene.d, "width_d": length[0] / scene.d, "nu": records[-1]["nu"],
+             "height_d": packing.wall_gap(snap) / scene.d, "width_d": float(length[0] / scene.d), "nu": records[-1]["nu"],
              "p": records[-1]["p"], "steps": records[-1]["steps"]}
     return snap, stats
 
