@@ -35,15 +35,16 @@ def test_layers_and_flowing_fraction_of_a_known_profile():
 
 
 def test_stage_detection_on_a_synthetic_history():
-    """DH_F reaches 1 at t = 2; ε̇ relaxes as 1 − exp(−t/τ), within 5 % of 1 from t = τ ln 20."""
-    t = np.linspace(0, 30, 3001)
+    """DH_F reaches 1 at t = 2; then ε̇ = 1 − 0.6 exp(−(t − 2)/τ) with noise: S from 2 + τ ln(0.6/0.05)."""
+    t = np.linspace(0, 30, 601)
     dh_f = np.minimum(t / 2.0, 1.0)
     tau = 4.0
-    exx = 1 - np.exp(-t / tau)
-    stages = ps.detect_stages(t, dh_f, exx, window=1)
-    assert stages["t_T"] == pytest.approx(2.0, abs=0.011)
-    assert stages["t_S"] == pytest.approx(tau * np.log(20), abs=0.3)
-    assert stages["ordered"] and stages["plateau"] == pytest.approx(np.mean(exx[-750:]))
+    exx = np.where(t < 2, 0.2 * t, 1 - 0.6 * np.exp(-(t - 2) / tau))
+    exx += np.random.default_rng(0).normal(0, 0.03, t.size)
+    stages = ps.detect_stages(t, dh_f, exx)
+    assert stages["t_T"] == pytest.approx(2.0, abs=0.05)
+    assert stages["t_S"] == pytest.approx(2 + tau * np.log(0.6 / 0.05), rel=0.1)
+    assert stages["ordered"] and stages["plateau"] == pytest.approx(1.0, abs=0.01)
 
 
 def test_stage_detection_reports_missing_stages():

@@ -14,12 +14,22 @@ Model choices, and why:
   (k_t/k_n = 0.5, e = 0.1), the same law at plate contacts.
 - Stiffness from the softness group: k_n = κ P (2D, per unit thickness, both in Pa).
 
-Scaling of the default study against the paper (kept: I, κ, μ_c, e, k_t/k_n,
-polydispersity; changed: L and H). The paper shears H = 96 d; a smaller cell of
-height H' sheared at V' = V_s H'/H_paper has the same nominal shear rate
-V_s/H_paper and hence the same nominal inertial number
-I = (V_s/H_paper) d / sqrt(P/ρ). Velocities in the config are therefore the
-paper's V_s; :meth:`PlaneShear.plate_velocity` converts them.
+Scaling of the default study against the paper (docs/s1.md has the measured
+comparison). Kept: the inertial number I, κ = k_n/P = 10⁴, μ_c, e, k_t/k_n, the
+polydispersity, P, ρ, d and dt = t_c/50. Changed: the cell, L × H = 40 d × 20 d
+instead of 200 d × 96 d (≈ 800 grains instead of 20 000, 25× fewer), and the
+simulated time, 2.5 s instead of 40 s. Why: cost. A smaller cell of height H′
+sheared at V′ = V_s H′/H_paper has the paper's nominal shear rate V_s/H_paper,
+hence its nominal inertial number I = (V_s/H_paper) d / sqrt(P/ρ); velocities in
+the config are therefore the paper's V_s, converted by
+:meth:`PlaneShear.plate_velocity`. The transient is momentum diffusion across
+the gap (diffusivity ∝ γ̇ d²), so its stage times scale as (H/d)²/γ̇: at H = 20 d
+the paper's 6.5 s and 27 s become ≈ 0.28 s and 1.2 s, and 2.5 s covers the
+stabilised stage for about half the run. The comparison reports stage times
+both as measured and multiplied by (96 d/H)². What is given up: boundary
+layers (≈ 3–4 d at each plate) take a larger share of the gap, bulk averages
+rest on fewer grains (larger statistical errors), and the 1 % flowing-layer
+threshold is crossed by creep fluctuations sooner in a thin cell.
 
 Packing protocol (:mod:`micromacro.packing`): grains on a loose jittered
 triangular lattice between the two bonded rows, compressed frictionless by the
@@ -266,7 +276,7 @@ def _block_error(values, n_blocks=5):
 # --------------------------------------------------------------------- transient (seed 002 §3–5)
 #: Flowing-layer threshold: a layer flows when its mean V_x exceeds this fraction of V (seed 002 §3.1).
 FLOW_THRESHOLD = 0.01
-#: Steady (S) stage: the smoothed ε̇ᵉₓₓ stays within this fraction of its final plateau.
+#: Steady (S) stage: the fitted ε̇ᵉₓₓ relaxation is within this fraction of its plateau.
 STEADY_TOLERANCE = 0.05
 
 #: Per-snapshot scalars of :func:`transient_state`, with units.
@@ -304,33 +314,46 @@ def flowing_fraction(layer_vx, plate_velocity, threshold=FLOW_THRESHOLD):
     return float(np.mean(np.nan_to_num(layer_vx, nan=0.0) > threshold * plate_velocity))
 
 
-def detect_stages(t, dh_f, exx_rate, tolerance=STEADY_TOLERANCE, window=None):
+def detect_stages(t, dh_f, exx_rate, tolerance=STEADY_TOLERANCE):
     """Stage boundaries of the transient from the data (seed 002 §3.1).
 
     - end of transmission (T → A): the first time the flowing region spans the cell, DH_F = 1;
-    - start of stabilisation (A → S): the first time after which the running mean of ε̇ᵉₓₓ
-      (``window`` samples, default 5 % of the record, at least 3) stays within ``tolerance`` of
-      its plateau, the mean over the last quarter of the record.
+    - start of stabilisation (A → S): after t_T, ε̇ᵉₓₓ(t) is fitted (least squares) with the
+      relaxation ε̇_∞ − (ε̇_∞ − ε̇_T) exp(−(t − t_T)/τ); S starts when the fitted curve comes
+      within ``tolerance`` of ε̇_∞: t_S = t_T + τ ln(|ε̇_∞ − ε̇_T| / (tolerance · ε̇_∞)), or t_T
+      if it starts within. Fitting, rather than thresholding the noisy record, keeps the
+      fluctuations of a small cell from moving t_S.
 
     Returns
     -------
     dict
-        ``t_T``, ``t_S`` (s; NaN when not reached), ``plateau`` (final ε̇ᵉₓₓ), ``ordered``
-        (0 < t_T ≤ t_S), ``window``.
+        ``t_T``, ``t_S`` (s; NaN when not reached within the record), ``plateau`` (fitted ε̇_∞),
+        ``tau`` (s), ``ordered`` (0 < t_T ≤ t_S).
     """
+    from scipy.optimize import curve_fit
+
     t, dh_f, exx_rate = (np.asarray(a, dtype=float) for a in (t, dh_f, exx_rate))
     full = np.nonzero(dh_f >= 1.0)[0]
-    t_T = float(t[full[0]]) if full.size else np.nan
-    window = max(3, int(round(0.05 * t.size))) if window is None else int(window)
-    smooth = np.convolve(exx_rate, np.ones(window) / window, mode="same")
-    plateau = float(exx_rate[-max(1, t.size // 4):].mean())
-    outside = np.abs(smooth[: t.size - window // 2] - plateau) > tolerance * plateau
-    last_out = np.nonzero(outside)[0]
-    start = 0 if not last_out.size else last_out[-1] + 1
-    t_S = float(t[start]) if start < t.size - window // 2 else np.nan
-    t_S = max(t_S, t_T) if np.isfinite(t_T) and np.isfinite(t_S) else t_S
-    return {"t_T": t_T, "t_S": t_S, "plateau": plateau, "window": window,
-            "ordered": bool(np.isfinite(t_T) and np.isfinite(t_S) and 0 < t_T <= t_S)}
+    out = {"t_T": np.nan, "t_S": np.nan, "plateau": np.nan, "tau": np.nan, "ordered": False}
+    if not full.size or t.size - full[0] < 4:
+        return out
+    t_T = float(t[full[0]])
+    tt, ee = t[full[0]:] - t_T, exx_rate[full[0]:]
+
+    def relaxation(x, e_inf, e_0, tau):
+        return e_inf - (e_inf - e_0) * np.exp(-x / tau)
+
+    guess = (ee[-max(1, ee.size // 4):].mean(), ee[: max(1, ee.size // 10)].mean(), max(tt[-1] / 3, 1e-12))
+    try:
+        (e_inf, e_0, tau), _ = curve_fit(relaxation, tt, ee, p0=guess, bounds=([0, -np.inf, 1e-9 * tt[-1] + 1e-300],
+                                                                              [np.inf, np.inf, np.inf]))
+    except RuntimeError:
+        return dict(out, t_T=t_T)
+    gap = abs(e_inf - e_0) / (tolerance * e_inf)
+    t_S = t_T + (tau * np.log(gap) if gap > 1 else 0.0)
+    t_S = float(t_S) if t_S <= t[-1] else np.nan
+    return {"t_T": t_T, "t_S": t_S, "plateau": float(e_inf), "tau": float(tau),
+            "ordered": bool(np.isfinite(t_S) and 0 < t_T <= t_S)}
 
 
 def transient_state(snapshot, scene, plate_velocity, grid, edges, opts):
