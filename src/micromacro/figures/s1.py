@@ -157,12 +157,14 @@ def fig02_flow(transient_path, out_path):
     ax.set(xlabel="t (s)", ylabel=r"$V_x/V_s$", title="(e)")
     ax.legend(fontsize=5)
     y = (prof["y"] - prof["y"][0]) / d
+    inside = (y >= 1) & (y <= y.max() - 1)  # more than d from the plates' centre lines
+    y = y[inside]
     height = s["gap"][-1]
     for ax, key, label, scale in ((axes[1, 1], "P", r"$P(y)/P$", _pressure(tr)),
                                   (axes[1, 2], "gdot", r"$\partial V_x/\partial y \cdot H/V_s$", v / height),
                                   (axes[1, 3], "I", "I(y)", 1.0)):
         for k in _moment_indices(tr)[1:]:
-            ax.plot(prof[key][k] / scale, y, lw=0.8, label=f"t = {s['t'][k]:.3g} s")
+            ax.plot(prof[key][k][inside] / scale, y, lw=0.8, label=f"t = {s['t'][k]:.3g} s")
         ax.set(xlabel=label, ylabel="y/d")
     axes[1, 3].axvline(tr["stats"]["inertial_number"], color="k", ls=":", lw=0.8, label="nominal I")
     axes[1, 3].legend(fontsize=5)
@@ -184,8 +186,9 @@ def fig04_dilatancy(transient_path, out_path):
     v, d = tr["stats"]["plate_velocity"], _d(tr)
     fig, axes = new_figure(1, 3, width=2.8, height=2.5)
     y = (prof["y"] - prof["y"][0]) / d
+    inside = (y >= 1) & (y <= y.max() - 1)
     for k in _moment_indices(tr)[1:]:
-        axes[0, 0].plot(prof["vy"][k] / v, y, lw=0.8, label=f"t = {s['t'][k]:.3g} s")
+        axes[0, 0].plot(prof["vy"][k][inside] / v, y[inside], lw=0.8, label=f"t = {s['t'][k]:.3g} s")
     axes[0, 0].set(xlabel=r"$V_y/V_s$", ylabel="y/d", title="(a)")
     axes[0, 0].legend(fontsize=5)
     _vs([axes[0, 1]], [axes[0, 2]], tr, [(r"$\varepsilon_{yy}$", [(s["eps_yy"], "")])])
