@@ -45,7 +45,9 @@ def test_smoke_chain_builds_every_stage(smoke_twice):
     names = {str(p) for p in artifacts(smoke_twice[0])}
     assert {"packings/plane_shear.h5", "runs/plane_shear/v1.h5", "runs/plane_shear/v2.5.h5",
             "fields/plane_shear/v1.h5", "fits/plane_shear/steady.csv", "fits/plane_shear/mu_I.json",
-            "figures/s1_fig13_mu_I.png", "figures/s1_fig13_mu_I.pdf"} <= names
+            "figures/s1_fig13_mu_I.png", "figures/s1_fig13_mu_I.pdf", "fields/plane_shear/transient_v1.h5",
+            "figures/s1_fig02_flow.png", "figures/s1_fig08_anisotropy.png", "figures/s1_cost_accuracy.png",
+            "cost/plane_shear/H8.json", "tables/s1_vs_paper.csv"} <= names
     logs = Path(smoke_twice[0]) / "results" / "logs"
     assert "particle-steps/s" in (logs / "runs" / "plane_shear" / "v1.log").read_text()
 
