@@ -16,7 +16,7 @@ import pytest
 from micromacro.io.provenance import read
 
 ROOT = Path(__file__).resolve().parents[1]
-MEASURED = (".perf.json", ".log", ".tsv")
+MEASURED = (".perf.json", ".log", ".tsv", "_cost_accuracy.png", "_cost_accuracy.pdf")  # cost charts: measured times
 
 
 def snakemake(workdir, *args, configfile="smoke.yaml", check=True):
@@ -48,6 +48,13 @@ def test_smoke_chain_builds_every_stage(smoke_twice):
             "figures/s1_fig13_mu_I.png", "figures/s1_fig13_mu_I.pdf", "fields/plane_shear/transient_v1.h5",
             "figures/s1_fig02_flow.png", "figures/s1_fig08_anisotropy.png", "figures/s1_cost_accuracy.png",
             "cost/plane_shear/H8.json", "tables/s1_vs_paper.csv"} <= names
+    assert {"packings/inertial_shear.h5", "packings/inertial_shear_rcp.json", "runs/inertial_shear/I0.2.h5",
+            "runs/inertial_shear/probes/k1000_n2_e0.05.json", "fields/inertial_shear/I0.05.h5",
+            "fits/inertial_shear/steady.csv", "fits/inertial_shear/fits.json", "tables/s2_vs_paper.csv",
+            "tables/s2_table1_angles.csv", "figures/s2_fig04_mu_I.png", "figures/s2_stability.png"} <= names
+    probe = Path(smoke_twice[0]) / "results" / "runs" / "inertial_shear" / "probes" / "k1000_n2_e0.05.json"
+    refused = json.loads(probe.read_text())
+    assert refused["status"] == "refused"  # n_c = 2: dt = t_c/2, a result, not a crash
     logs = Path(smoke_twice[0]) / "results" / "logs"
     assert "particle-steps/s" in (logs / "runs" / "plane_shear" / "v1.log").read_text()
 
@@ -99,6 +106,10 @@ def test_default_study_plans_every_stage(tmp_path):
                  "s1_fig13_mu_I", "all"):
         assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
     assert out.count("rule plane_shear_run:") == 5
+    for rule in ("inertial_shear_rcp", "inertial_shear_packing", "inertial_shear_probe", "inertial_shear_fields",
+                 "inertial_shear_steady", "inertial_shear_compare", "s2_fig04_mu_I", "s2_stability"):
+        assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
+    assert out.count("rule inertial_shear_run:") == 8
 
 
 def test_one_target_plans_only_what_it_needs(tmp_path):
