@@ -52,7 +52,9 @@ def sheared_state(name, strain=2.0, seed=0, fresh=False, log=print):
 
     dim, n, phi = SCENES[name]
     dt, _ = reference_dt(dim)
-    path = _cache_dir() / f"{name}-strain{strain:g}-seed{seed}.npz"
+    from micromacro.dem.simulation import STATE_VERSION
+
+    path = _cache_dir() / f"{name}-strain{strain:g}-seed{seed}-v{STATE_VERSION}.npz"
     if path.exists() and not fresh:
         with np.load(path, allow_pickle=False) as z:
             state = {k: (z[k] if z[k].ndim else z[k].item()) for k in z.files}

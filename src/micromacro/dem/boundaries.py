@@ -171,6 +171,29 @@ def image(dx, dy, dz, g):
 
 
 @jit(fastmath=FASTMATH, inline="always")
+def image_k(dx, dy, dz, g):
+    """:func:`image` that also returns the periods added: ``(dx, dy, dz, kx, ky, kz)`` (floats)."""
+    ky = 0.0
+    if g[4] != 0.0:
+        ly = g[1]
+        if dy > 0.5 * ly:
+            ky = -1.0
+        elif dy < -0.5 * ly:
+            ky = 1.0
+        dy += ky * ly
+        dx += ky * g[6]
+    kx = 0.0
+    if g[3] != 0.0:
+        kx = -np.floor(dx / g[0] + 0.5)
+        dx += kx * g[0]
+    kz = 0.0
+    if g[5] != 0.0:
+        kz = -np.floor(dz / g[2] + 0.5)
+        dz += kz * g[2]
+    return dx, dy, dz, kx, ky, kz
+
+
+@jit(fastmath=FASTMATH, inline="always")
 def _wrap1(u, lo, L):
     u -= lo
     if u < 0.0 or u >= L:

@@ -20,11 +20,11 @@ from collections import namedtuple
 
 import numpy as np
 
-from micromacro.dem.boundaries import le_offset, reduce_parts, servo_kick
+from micromacro.dem.boundaries import reduce_parts, servo_kick
 from micromacro.dem.forces import pair_forces
 from micromacro.dem.guard import BLOWUP, OK, OUTSIDE, OVERFLOW, OVERLAP
 from micromacro.dem.integrate import FLAG_BLOWUP, finish_step, first_half, glued_members, move_glued
-from micromacro.dem.neighbours import build_list, sort_and_extract
+from micromacro.dem.neighbours import build_list, offset_at, sort_and_extract
 from micromacro.kernels import N_CHUNKS, jit
 
 #: Work buffers: ``fbuf`` [N_CHUNKS, n, dim], ``tbuf`` [N_CHUNKS, n, dr] (zero between steps),
@@ -40,10 +40,9 @@ def allocate_bufs(n, dim, dr):
 
 
 @jit()
-def offset_at(box, t):
-    if box.geo[1] != 0.0:
-        return le_offset(t, box)
-    return 0.0
+def pair_offset(box, nl, t):
+    """Lees–Edwards shift for the pair loop: the shift at the last build continued linearly."""
+    return nl.finfo[2] + box.geo[1] * (t - nl.finfo[1])
 
 
 @jit()
@@ -54,7 +53,7 @@ def forces_and_kick(ps, box, nl, ws, fl, mdl, bufs, t, dt, hdt, record):
     (> 0: the guard must stop the run).
     """
     off = offset_at(box, t)
-    pair_forces(ps, nl, box, mdl.ids, mdl.par, bufs.fbuf, bufs.tbuf, off, dt, record, bufs.ovp)
+    pair_forces(ps, nl, box, mdl.ids, mdl.par, bufs.fbuf, bufs.tbuf, pair_offset(box, nl, t), dt, record, bufs.ovp)
     finish_step(ps, fl, ws, box, mdl.grav, 2.0 * hdt, bufs.fbuf, bufs.tbuf, mdl.ids, mdl.par, record, bufs.ovf,
                 False, off, bufs.flags, bufs.dmax)
     reduce_parts(ws.part, ws.force)
@@ -71,7 +70,7 @@ def rebuild(ps, box, nl, fl, ws, t):
     """Sort by cell, carry history, build the list. Returns pairs needed (> capacity: overflow)."""
     sort_and_extract(ps, nl, fl, box, t)
     glued_members(ps, ws)
-    return build_list(ps, nl, box, offset_at(box, t))
+    return build_list(ps, nl, box)
 
 
 @jit()
@@ -145,8 +144,8 @@ def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record
     for s in range(nsteps):
         last = s == nsteps - 1
         record = record_last and last
-        off = offset_at(box, clock[0])
-        pair_forces(ps, nl, box, mdl.ids, mdl.par, bufs.fbuf, bufs.tbuf, off, dt, record, bufs.ovp)
+        pair_forces(ps, nl, box, mdl.ids, mdl.par, bufs.fbuf, bufs.tbuf, pair_offset(box, nl, clock[0]), dt, record,
+                    bufs.ovp)
         m = -np.inf
         for c in range(N_CHUNKS):
             m = max(m, bufs.ovp[c])

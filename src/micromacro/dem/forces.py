@@ -12,7 +12,6 @@ slots are shared (:mod:`micromacro.dem.boundaries`, :mod:`micromacro.dem.contact
 import numpy as np
 from numba import prange
 
-from micromacro.dem.boundaries import geom, image
 from micromacro.dem.contacts import as_tuples, law_2d, law_3d
 from micromacro.dem.flags import HOT
 from micromacro.kernels import N_CHUNKS, jit
@@ -23,7 +22,7 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     U = box.geo[1]
     rot = ps.om.shape[1] > 0
     hd = nl.hist.shape[1]
-    g = geom(box, off)
+    lx, ly, lz = box.L[0], box.L[1], box.L[2]
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
     ovmax = -np.inf
@@ -42,7 +41,9 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
         for p_ in range(nl.start[i], nl.start[i + 1]):
             p = np.uint64(p_)
             j = np.uint64(nl.j[p])
-            dx, dy, dz, s = image(ps.x[j, 0] - xi, ps.x[j, 1] - yi, 0.0, g)
+            ky = np.float64(nl.sh[p, 1])
+            dx = ps.x[j, 0] - xi + np.float64(nl.sh[p, 0]) * lx + ky * off
+            dy = ps.x[j, 1] - yi + ky * ly
             rj = ps.radius[j]
             rs = ri + rj
             r2 = dx * dx + dy * dy
@@ -58,7 +59,7 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
             nx = dx * inv
             ny = dy * inv
             delta = rs - r
-            dvx = ps.v[j, 0] - vxi + s * U
+            dvx = ps.v[j, 0] - vxi + ky * U
             dvy = ps.v[j, 1] - vyi
             wsum = wi + rj * ps.om[j, 0] if rot else 0.0
             sm = ci + ps.cinvm[j]
@@ -97,7 +98,7 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     U = box.geo[1]
     rot = ps.om.shape[1] > 0
     hd = nl.hist.shape[1]
-    g = geom(box, off)
+    lx, ly, lz = box.L[0], box.L[1], box.L[2]
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
     ovmax = -np.inf
@@ -128,7 +129,10 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
         for p_ in range(nl.start[i], nl.start[i + 1]):
             p = np.uint64(p_)
             j = np.uint64(nl.j[p])
-            dx, dy, dz, s = image(ps.x[j, 0] - xi, ps.x[j, 1] - yi, ps.x[j, 2] - zi, g)
+            ky = np.float64(nl.sh[p, 1])
+            dx = ps.x[j, 0] - xi + np.float64(nl.sh[p, 0]) * lx + ky * off
+            dy = ps.x[j, 1] - yi + ky * ly
+            dz = ps.x[j, 2] - zi + np.float64(nl.sh[p, 2]) * lz
             rj = ps.radius[j]
             rs = ri + rj
             r2 = dx * dx + dy * dy + dz * dz
@@ -148,7 +152,7 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
             ny = dy * inv
             nz = dz * inv
             delta = rs - r
-            dvx = ps.v[j, 0] - vxi + s * U
+            dvx = ps.v[j, 0] - vxi + ky * U
             dvy = ps.v[j, 1] - vyi
             dvz = ps.v[j, 2] - vzi
             if rot:
@@ -224,7 +228,8 @@ def pair_forces(ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax):
     fbuf : ndarray [N_CHUNKS, n, dim]
     tbuf : ndarray [N_CHUNKS, n, dr]
     off : float
-        Current Lees–Edwards shift.
+        Lees–Edwards shift now, continued from its value at the last build (not reduced mod
+        L_x: each pair's stored image code ``nl.sh`` was computed with the shift at the build).
     record : bool
         Also store each pair's force (by i on j) in ``nl.pf``.
     ovmax : ndarray [N_CHUNKS]

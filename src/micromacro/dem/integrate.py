@@ -3,8 +3,10 @@
 This module owns the two half steps of the velocity-Verlet scheme (Allen & Tildesley,
 *Computer Simulation of Liquids*, 2nd ed., sec. 3.2.1; the form of LAMMPS ``fix nve/sphere``):
 kick ``v += dt/2 (F/m + g)``, ``w += dt/2 T/I``; drift ``x += dt v`` (free grains; glued grains take
-their wall's velocity and move with it); wrap (periodic, Lees–Edwards remap); accumulate the
-displacement since the last neighbour build. Velocity-dependent forces (damping) are evaluated
+their wall's velocity and move with it); accumulate the displacement since the last neighbour
+build. Positions are *not* wrapped here: they are wrapped (with the Lees–Edwards remap) only at a
+neighbour build, so that each listed pair keeps a fixed image code between builds (as LAMMPS does
+with its ghost atoms); between builds a grain is at most half a skin outside the box. Velocity-dependent forces (damping) are evaluated
 with the half-step velocities, as in LAMMPS.
 
 :func:`first_half` (kick + drift) starts a chunk; after each pair loop :func:`finish_step` merges
@@ -22,7 +24,7 @@ blow-up / NaN), 2 a grain outside the domain on a non-periodic axis.
 import numpy as np
 from numba import prange
 
-from micromacro.dem.boundaries import flat_wall_force, outside, wgeom, wrap
+from micromacro.dem.boundaries import flat_wall_force, outside, wgeom
 from micromacro.dem.contacts import as_tuples
 from micromacro.dem.flags import HOT
 from micromacro.kernels import FASTMATH, N_CHUNKS, jit
@@ -86,7 +88,6 @@ def _drift_range(ps, grav, dt, w, lim2, i0, i1):
                 om[i, 2] += hdt * tq[i, 2] * ii
         if not (s <= lim2):
             bad = FLAG_BLOWUP
-        x0, x1, x2, vx = wrap(x0, x1, x2, vx, w)
         x[i, 0] = x0
         x[i, 1] = x1
         if dim == 3:
@@ -137,13 +138,7 @@ def move_glued(ps, ws, box, dt, off, flags, dmax):
         for d in range(dr):
             ps.om[i, d] = 0.0
         x2 = ps.x[i, 2] if dim == 3 else 0.0
-        x0, x1, x2, vx = wrap(ps.x[i, 0], ps.x[i, 1], x2, ps.v[i, 0], w)
-        ps.x[i, 0] = x0
-        ps.x[i, 1] = x1
-        if dim == 3:
-            ps.x[i, 2] = x2
-        ps.v[i, 0] = vx
-        if flags[0] == 0 and outside(x0, x1, x2, w, dim):
+        if flags[0] == 0 and outside(ps.x[i, 0], ps.x[i, 1], x2, w, dim):
             flags[0] = FLAG_OUTSIDE
         if q > dmax[0]:
             dmax[0] = q

@@ -20,17 +20,20 @@ from collections import namedtuple
 
 import numpy as np
 
-from micromacro.dem.boundaries import geom, image
+from micromacro.dem.boundaries import geom, image_k, le_offset, wgeom, wrap
 from micromacro.kernels import N_CHUNKS, jit
 
-#: Neighbour-list arrays. ``start`` int64[n+1], ``j`` int32[cap], ``hist`` [cap, hd] tangential
+#: Neighbour-list arrays. ``start`` int64[n+1], ``j`` int32[cap], ``sh`` int8[cap, 3] the image of j
+#: seen from i (periods added along x, y, z; the y period also shifts x by the Lees–Edwards
+#: offset), fixed between builds because positions are wrapped only at a build; ``hist`` [cap, hd] tangential
 #: springs, ``pf`` [cap, dim] pair forces recorded at the last step of a chunk, ``chunk``
 #: int64[N_CHUNKS+1] grain ranges of the force-loop chunks; grid ``nc`` int64[3], ``cs``
 #: float64[3] cell sizes; ``cell_start`` int64[ncell+1], ``cell_of`` int64[n]; ``perm``/``inv``
 #: int64[n] scratch; carry buffers ``c_start`` int64[n+1], ``c_partner`` int32[cap],
 #: ``c_hist`` [cap, hd]; ``info`` int64[4] = (pairs, builds, needed, -); ``finfo`` float64[2] =
-#: (unwrapped Lees–Edwards shift at the last build, time of the last build); scratch ``fs`` [n, 3], ``iscr`` int64[n].
-NList = namedtuple("NList", "start j hist pf chunk nc cs cell_start cell_of perm inv c_start c_partner c_hist info finfo fs iscr")
+#: (unwrapped Lees–Edwards shift at the last build, time of the last build, shift mod L_x at
+#: the last build); scratch ``fs`` [n, 3], ``iscr`` int64[n].
+NList = namedtuple("NList", "start j sh hist pf chunk nc cs cell_start cell_of perm inv c_start c_partner c_hist info finfo fs iscr")
 
 
 def grid_for(box, r_max, skin):
@@ -57,10 +60,11 @@ def grid_for(box, r_max, skin):
 def allocate(n, dim, hd, cap, nc, cs):
     """Fresh :data:`NList` with capacity ``cap`` pairs."""
     cap = int(max(cap, 16))
-    return NList(np.zeros(n + 1, np.int64), np.zeros(cap, np.int32), np.zeros((cap, hd)), np.zeros((cap, dim)),
+    return NList(np.zeros(n + 1, np.int64), np.zeros(cap, np.int32), np.zeros((cap, 3), np.int8), np.zeros((cap, hd)),
+                 np.zeros((cap, dim)),
                  np.zeros(N_CHUNKS + 1, np.int64), nc, cs, np.zeros(int(np.prod(nc)) + 1, np.int64),
                  np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n + 1, np.int64),
-                 np.zeros(cap, np.int32), np.zeros((cap, hd)), np.zeros(4, np.int64), np.zeros(2), np.zeros((n, 3)),
+                 np.zeros(cap, np.int32), np.zeros((cap, hd)), np.zeros(4, np.int64), np.zeros(3), np.zeros((n, 3)),
                  np.zeros(n, np.int64))
 
 
@@ -73,7 +77,8 @@ def regrow(nl, cap):
     m = nl.c_partner.shape[0]
     c_partner[:m] = nl.c_partner
     c_hist[:m] = nl.c_hist
-    return nl._replace(j=np.zeros(cap, np.int32), hist=np.zeros((cap, hd)), pf=np.zeros((cap, nl.pf.shape[1])),
+    return nl._replace(j=np.zeros(cap, np.int32), sh=np.zeros((cap, 3), np.int8), hist=np.zeros((cap, hd)),
+                       pf=np.zeros((cap, nl.pf.shape[1])),
                        c_partner=c_partner, c_hist=c_hist)
 
 
@@ -117,9 +122,17 @@ def _permute_ivec(a, perm, tmp):
         a[i] = tmp[i]
 
 
+@jit(inline="always")
+def offset_at(box, t):
+    """Lees–Edwards shift at time t (0 without shear)."""
+    if box.geo[1] != 0.0:
+        return le_offset(t, box)
+    return 0.0
+
+
 @jit()
 def sort_and_extract(ps, nl, fl, box, t):
-    """Sort grains by cell and move the touching pairs' history to the carry buffers.
+    """Wrap positions into the box, sort grains by cell, move the touching pairs' history to the carry buffers.
 
     After it, particle arrays are in the new order, ``nl.cell_of`` holds the (sorted) cell of
     each grain, the carry buffers hold, per new owner ``i`` (the smaller index), the partner and the
@@ -127,6 +140,16 @@ def sort_and_extract(ps, nl, fl, box, t):
     flips; the 2D scalar spring along ``t`` does not), and ``disp`` is zero.
     """
     n, dim = ps.x.shape
+    off = offset_at(box, t)
+    w = wgeom(box, off)
+    for i in range(n):  # positions are wrapped here only (Lees-Edwards remap of x and v_x)
+        x2 = ps.x[i, 2] if dim == 3 else 0.0
+        x0, x1, x2, vx = wrap(ps.x[i, 0], ps.x[i, 1], x2, ps.v[i, 0], w)
+        ps.x[i, 0] = x0
+        ps.x[i, 1] = x1
+        if dim == 3:
+            ps.x[i, 2] = x2
+        ps.v[i, 0] = vx
     ncell = nl.cell_start.shape[0] - 1
     cnt = nl.cell_start
     cnt[:] = 0
@@ -217,13 +240,14 @@ def sort_and_extract(ps, nl, fl, box, t):
     ps.disp[:, :] = 0.0
     nl.finfo[0] = box.geo[1] * t
     nl.finfo[1] = t
+    nl.finfo[2] = off
     nl.info[1] += 1
     return npairs
 
 
 @jit(error_model="numpy")
-def build_list(ps, nl, box, off):
-    """Write the half Verlet list and restore the carried history.
+def build_list(ps, nl, box):
+    """Write the half Verlet list (with each pair's image code) and restore the carried history.
 
     Returns the number of pairs; if it exceeds the capacity nothing but ``info[2]`` (needed) is
     meaningful and the caller must regrow and call again.
@@ -233,6 +257,7 @@ def build_list(ps, nl, box, off):
     skin = box.geo[2]
     nc0, nc1, nc2 = nl.nc[0], nl.nc[1], nl.nc[2]
     le = box.geo[1] != 0.0
+    off = nl.finfo[2]
     lx, ly, lz = box.L[0], box.L[1], box.L[2]
     px = box.periodic[0] != 0
     zr = 1 if nc2 >= 3 else 0
@@ -290,18 +315,25 @@ def build_list(ps, nl, box, off):
                         if gi >= 0 and ps.group[j] == gi:
                             continue
                         if general:
-                            ddx, ddy, ddz, s_ = image(ps.x[j, 0] - xi0, ps.x[j, 1] - xi1,
-                                                      (ps.x[j, 2] - xi2) if dim == 3 else 0.0, g)
+                            ddx, ddy, ddz, kx, ky, kz = image_k(ps.x[j, 0] - xi0, ps.x[j, 1] - xi1,
+                                                                (ps.x[j, 2] - xi2) if dim == 3 else 0.0, g)
                         else:
+                            ky = sy / ly if sy != 0.0 else 0.0
+                            kz = sz / lz if sz != 0.0 else 0.0
                             ddx = ps.x[j, 0] - xi0 + sx
+                            kx = 0.0
                             if px:
-                                ddx -= lx * np.floor(ddx / lx + 0.5)
+                                kx = -np.floor(ddx / lx + 0.5)
+                                ddx += kx * lx
                             ddy = ps.x[j, 1] - xi1 + sy
                             ddz = (ps.x[j, 2] - xi2 + sz) if dim == 3 else 0.0
                         rc = ri + ps.radius[j] + skin
                         if ddx * ddx + ddy * ddy + ddz * ddz < rc * rc:
                             if cnt < cap:
                                 nl.j[cnt] = j
+                                nl.sh[cnt, 0] = np.int8(kx)
+                                nl.sh[cnt, 1] = np.int8(ky)
+                                nl.sh[cnt, 2] = np.int8(kz)
                             cnt += 1
     nl.start[n] = cnt
     nl.info[2] = cnt

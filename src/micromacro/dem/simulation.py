@@ -12,7 +12,8 @@ import numpy as np
 
 from micromacro.dem.boundaries import FlatWall, RigidWall, flat_arrays, wall_arrays
 from micromacro.dem.contacts import ContactModel
-from micromacro.dem.engine import Model, allocate_bufs, forces_and_kick, offset_at, rebuild, run_chunk
+from micromacro.dem.engine import Model, allocate_bufs, forces_and_kick, rebuild, run_chunk
+from micromacro.dem.neighbours import offset_at
 from micromacro.dem.guard import OK, OVERFLOW, REASONS, StabilityError
 from micromacro.dem.measure import (M_EEL, M_KE, M_KEF, M_NC, M_NFC, M_OV, M_RKE, N_MEAS, collect_contacts,
                                     count_contacts, measure_kernel)
@@ -20,6 +21,8 @@ from micromacro.dem.neighbours import allocate, build_list, grid_for, regrow
 from micromacro.dem.state import Box, Particles, PState
 from micromacro.io.snapshot import Contacts, Snapshot
 
+#: Version of the :meth:`Simulation.get_state` layout (checked by :meth:`Simulation.from_state`).
+STATE_VERSION = 2
 _PS_FIELDS = PState._fields
 _NL_SAVED = ("start", "chunk", "info", "finfo")
 
@@ -145,7 +148,7 @@ class Simulation:
         need = rebuild(ps, self._boxp, self._nl, self._fl, self._ws, 0.0)
         while need > self._nl.j.shape[0]:
             self._grow(need)
-            need = build_list(ps, self._nl, self._boxp, offset_at(self._boxp, 0.0))
+            need = build_list(ps, self._nl, self._boxp)
         forces_and_kick(ps, self._boxp, self._nl, self._ws, self._fl, self._mdl, self._bufs, 0.0, self.dt, 0.0, True)
 
     # ------------------------------------------------------------------ running
@@ -188,7 +191,7 @@ class Simulation:
                 status = int(self._ctr[1])
                 if status == OVERFLOW:
                     self._grow(self._nl.info[2])
-                    build_list(self._ps, self._nl, self._boxp, offset_at(self._boxp, self.t))
+                    build_list(self._ps, self._nl, self._boxp)
                     resume = True
                     continue
                 if status != OK:
@@ -266,6 +269,25 @@ class Simulation:
         out[self._ps.order] = a
         return out
 
+    def _wrap_grains(self, x, v):
+        """Wrap positions into the box in place (the engine wraps only at neighbour builds), with
+        the Lees–Edwards remap of ``v_x``."""
+        box = self.box
+        if box.le_rate != 0.0:
+            ly, u = box.length[1], box.le_rate * box.length[1]
+            up = x[:, 1] >= box.hi[1]
+            dn = x[:, 1] < box.lo[1]
+            x[up, 1] -= ly
+            x[up, 0] -= self.le_offset
+            v[up, 0] -= u
+            x[dn, 1] += ly
+            x[dn, 0] += self.le_offset
+            v[dn, 0] += u
+        for d in range(self.dim):
+            if box.periodic[d]:
+                x[:, d] = box.lo[d] + np.mod(x[:, d] - box.lo[d], box.length[d])
+        return x, v
+
     def _wrap_points(self, pts):
         box = self.box
         if box.le_rate != 0.0:
@@ -285,6 +307,7 @@ class Simulation:
         """The current state as a :class:`micromacro.io.snapshot.Snapshot` (external order, all contacts)."""
         ps, dim = self._ps, self.dim
         x, v = self._external(ps.x), self._external(ps.v)
+        self._wrap_grains(x, v)
         group = self._external(ps.group)
         for k in range(self._ws.vel.shape[0]):
             v[group == k] = self._ws.vel[k]
@@ -336,6 +359,7 @@ class Simulation:
         npair = int(nl.info[0])
         s.update({f"nl_{f}": getattr(nl, f).copy() for f in _NL_SAVED})
         s["nl_j"], s["nl_hist"], s["nl_pf"] = nl.j[:npair].copy(), nl.hist[:npair].copy(), nl.pf[:npair].copy()
+        s["nl_sh"] = nl.sh[:npair].copy()
         for f in ("vel", "disp", "force", "sp"):
             s[f"ws_{f}"] = getattr(self._ws, f).copy()
         for f in ("hist", "force", "pf"):
@@ -350,6 +374,7 @@ class Simulation:
         s["flat_walls"] = np.array([[w.axis, w.position, w.side] for w in self.flat_walls]).reshape(-1, 3)
         s["gravity"] = self.gravity.copy()
         s["rebuild_rule"] = self.rebuild_rule
+        s["state_version"] = STATE_VERSION
         s.update(dt=self.dt, t_c=self.t_c, n_c=float(self.n_c) if self.n_c is not None else np.nan, skin=self.skin,
                  max_overlap=self.max_overlap, measure_kinetic=self.measure_kinetic, rotation=self._ps.om.shape[1] > 0)
         return s
@@ -358,6 +383,8 @@ class Simulation:
     def from_state(cls, state):
         """Rebuild a :class:`Simulation` from :meth:`get_state`'s dict; it continues bitwise identically."""
         s = state
+        if int(s.get("state_version", 0)) != STATE_VERSION:
+            raise ValueError(f"state has layout version {s.get('state_version', 0)}, this engine reads {STATE_VERSION}")
         order = np.asarray(s["ps_order"])
         def ext(a):
             out = np.empty_like(a)
@@ -389,6 +416,7 @@ class Simulation:
         for f in _NL_SAVED:
             getattr(nl, f)[...] = s[f"nl_{f}"]
         nl.j[:npair], nl.hist[:npair], nl.pf[:npair] = s["nl_j"], s["nl_hist"], s["nl_pf"]
+        nl.sh[:npair] = s["nl_sh"]
         for f in ("vel", "disp", "force", "sp"):
             getattr(self._ws, f)[...] = s[f"ws_{f}"]
         for f in ("hist", "force", "pf"):
