@@ -87,6 +87,7 @@ def time_scene(name, steps, strain=2.0, fresh=False, log=print):
     """Run ``steps`` timed steps of scene ``name``; returns a dict of figures."""
     sim = sheared_state(name, strain, fresh=fresh, log=log)
     sim.run(10)  # loads / compiles the kernels outside the timing
+    state_check(sim)
     checks = []
     every = max(steps // 10, 1)
     b0 = sim.n_builds
