@@ -27,10 +27,19 @@ loop), :mod:`.simulation` (the driver), :mod:`.prepare` (dense random packings f
 benchmarks).
 
 Beyond the agreed API: ``Particles.create(..., v=, omega=)``; ``ContactModel(damping="rate",
-gamma_n=, gamma_t=, m_ref=)`` (LAMMPS's per-effective-mass damping); ``Simulation.set_wall_velocity``,
+gamma_n=, gamma_t=, m_ref=)`` (LAMMPS's per-effective-mass damping, used by the benchmark);
+``Simulation(..., rebuild_rule="affine"|"absolute")``; ``Simulation.set_wall_velocity``,
 ``set_servo_force``, ``n_builds``, ``le_offset``; extra keys of ``measure()``
 (``kinetic_energy_fluct``, ``elastic_energy``, ``n_flat_contacts``, ``stress_contact``,
-``stress_kinetic``, ``flat_wall_force``).
+``stress_kinetic``, ``flat_wall_force``); ``micromacro.dem.simulation.STATE_VERSION``.
+
+Notes for users of the internals: the engine keeps grains in cell-sorted order and wraps
+positions into the periodic box only at neighbour-list builds (between builds a grain may sit
+up to half a skin outside, with its Lees–Edwards velocity remap pending); ``snapshot()`` and
+``measure()`` are the supported views and return wrapped, externally ordered data. Kernels are
+cached on disk (``NUMBA_CACHE_DIR``); numba checks only the source file of each entry point, so
+after editing a kernel module clear the cache (or key ``NUMBA_CACHE_DIR`` on a hash of the
+sources, see ``micromacro.kernels``).
 """
 from micromacro.dem.boundaries import FlatWall, RigidWall
 from micromacro.dem.contacts import REGISTRY, ContactModel, collision_time
