@@ -82,18 +82,24 @@ def _stages(ax, tr, x="t"):
     if x == "t":
         if np.isfinite(t_T):
             ax.axvspan(t[0], t_T, color=STAGE_COLOURS["T"], zorder=0, lw=0)
-            ax.text(0.5 * t_T, 1.0, "T", transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=6)
+            ax.text(0.5 * t_T, 0.98, "T", transform=ax.get_xaxis_transform(), ha="center", va="top", fontsize=6)
         if np.isfinite(t_T) and np.isfinite(t_S):
             ax.axvspan(t_T, t_S, color=STAGE_COLOURS["A"], zorder=0, lw=0)
-            ax.text(0.5 * (t_T + t_S), 1.0, "A", transform=ax.get_xaxis_transform(), ha="center", va="bottom",
+            ax.text(0.5 * (t_T + t_S), 0.98, "A", transform=ax.get_xaxis_transform(), ha="center", va="top",
                     fontsize=6)
         if np.isfinite(t_S):
-            ax.text(0.5 * (t_S + t[-1]), 1.0, "S", transform=ax.get_xaxis_transform(), ha="center", va="bottom",
+            ax.text(0.5 * (t_S + t[-1]), 0.98, "S", transform=ax.get_xaxis_transform(), ha="center", va="top",
                     fontsize=6)
     else:
         for key in ("t_T", "t_S"):
             if np.isfinite(s[key]):
                 ax.axvline(np.interp(s[key], t, tr["series"]["exx_rate"]), color="0.5", lw=0.6, ls="--")
+
+
+def _window_mean(values, k, half=2):
+    """Mean of ``values`` [snapshots, ...] over snapshots k − ``half`` … k + ``half`` (instantaneous
+    profiles of a 40 d cell fluctuate by tens of per cent)."""
+    return np.nanmean(values[max(0, k - half): k + half + 1], axis=0)
 
 
 def _moment_indices(tr):
@@ -121,7 +127,7 @@ def _vs(axes_t, axes_e, tr, curves):
 def fig02_flow(transient_path, out_path):
     """Horizontal flow state (seed 002 fig. 2): ε̇ᵉₓₓ(t) with the detected T/A/S stages, the layer
     velocity over time, V_x(y) at the stage moments, DH_F against time and ε̇ᵉₓₓ, V_x(t) of
-    representative layers, P(y), ∂V_x/∂y and I(y)."""
+    representative layers, P(y), ∂V_x/∂y and I(y) (means over the 5 snapshots around each moment)."""
     tr = read_transient(transient_path)
     s, prof, lay = tr["series"], tr["profiles"], tr["layers"]
     v, d = tr["stats"]["plate_velocity"], _d(tr)
@@ -164,7 +170,7 @@ def fig02_flow(transient_path, out_path):
                                   (axes[1, 2], "gdot", r"$\partial V_x/\partial y \cdot H/V_s$", v / height),
                                   (axes[1, 3], "I", "I(y)", 1.0)):
         for k in _moment_indices(tr)[1:]:
-            ax.plot(prof[key][k][inside] / scale, y, lw=0.8, label=f"t = {s['t'][k]:.3g} s")
+            ax.plot(_window_mean(prof[key], k)[inside] / scale, y, lw=0.8, label=f"t = {s['t'][k]:.3g} s")
         ax.set(xlabel=label, ylabel="y/d")
     axes[1, 3].axvline(tr["stats"]["inertial_number"], color="k", ls=":", lw=0.8, label="nominal I")
     axes[1, 3].legend(fontsize=5)
@@ -188,7 +194,7 @@ def fig04_dilatancy(transient_path, out_path):
     y = (prof["y"] - prof["y"][0]) / d
     inside = (y >= 1) & (y <= y.max() - 1)
     for k in _moment_indices(tr)[1:]:
-        axes[0, 0].plot(prof["vy"][k][inside] / v, y[inside], lw=0.8, label=f"t = {s['t'][k]:.3g} s")
+        axes[0, 0].plot(_window_mean(prof["vy"], k)[inside] / v, y[inside], lw=0.8, label=f"t = {s['t'][k]:.3g} s")
     axes[0, 0].set(xlabel=r"$V_y/V_s$", ylabel="y/d", title="(a)")
     axes[0, 0].legend(fontsize=5)
     _vs([axes[0, 1]], [axes[0, 2]], tr, [(r"$\varepsilon_{yy}$", [(s["eps_yy"], "")])])
