@@ -456,11 +456,9 @@ def inertial_shear_steady(inputs, outputs, params, wildcards, log=None, threads=
     from . import cg
     from .fits import fit
     from .scenes import inertial_shear as s2
-    from .scenes import plane_shear as ps
 
     logger = get_logger("inertial_shear_steady", log)
-    cfg = params["scene"]
-    d, opts = cfg["grains"]["diameter"], cfg["coarse_grain"]
+    opts = params["scene"]["coarse_grain"]
     rows = []
     for fields_path, run_path in zip(inputs["fields"], inputs["runs"]):
         with h5py.File(run_path, "r") as h5:
@@ -470,21 +468,21 @@ def inertial_shear_steady(inputs, outputs, params, wildcards, log=None, threads=
             fields = cg.fields_from_h5(h5["profile"])
             t_from = json.loads(h5.attrs["provenance"])["stats"]["t_from"]
         snapshots = runfile.read_snapshots(run_path, t_min=t_from)
-        margin = scene.wall_thickness / 2 + 2 * opts["width"] * d + d
-        bulk = ps.bulk_mask(fields.grid["y"], snapshots, margin)
         row = {"I_nominal": meta["stats"]["inertial_number"]}
-        row.update(s2.steady_state(fields, bulk, snapshots, scene))
+        row.update(s2.steady_state(snapshots, fields, scene, opts["blocks"]))
         logger.info("I = %g: %s", row["I_nominal"], {k: round(float(v), 5) for k, v in row.items()})
         rows.append(row)
     table = pd.DataFrame(rows).sort_values("I_nominal")
     with atomic_path(outputs["table"]) as tmp:
         table.to_csv(tmp, index=False, float_format="%.10g")
     reports = {}
-    for name, law in (("mu", "mu_power"), ("sin_phi_star", "mu_power"), ("nu", "nu_power")):
-        err = table[name + "_err"].to_numpy()
+    # z* is fitted as z*/4 (its isostatic value) with the form of eq. 11, whose nu0 is a fraction
+    for name, law, scale in (("mu", "mu_power", 1), ("sin_phi_star", "mu_power", 1), ("nu", "nu_power", 1),
+                             ("z_star", "nu_power", 4)):
+        err = table[name + "_err"].to_numpy() / scale
         yerr = err if np.all(np.isfinite(err)) and np.all(err > 0) else None
-        report = fit(law, table["I"].to_numpy(), table[name].to_numpy(), yerr=yerr,
-                     columns={"x": ["I"], "y": name, "yerr": None if yerr is None else name + "_err"})
+        report = fit(law, table["I"].to_numpy(), table[name].to_numpy() / scale, yerr=yerr,
+                     columns={"x": ["I"], "y": f"{name}/{scale}", "yerr": None if yerr is None else name + "_err"})
         logger.info("%s: %s", name, report.summary())
         reports[name] = report.to_dict()
     write_json(outputs["fits"], {"provenance": provenance(params), "fits": reports})

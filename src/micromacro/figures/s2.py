@@ -218,8 +218,6 @@ def fig07_connectivity(table_path, out_path):
     ax.errorbar(table["I"], table["z"], yerr=table["z_err"], fmt="o-", ms=3, capsize=2, label="$z$")
     ax.errorbar(table["I"], table["z_star"], yerr=table["z_star_err"], fmt="s-", ms=3, capsize=2,
                 label=r"$z^* = z/(1-P_0)$")
-    ax.errorbar(table["I"], table["z_star_backbone"], yerr=table["z_star_backbone_err"], fmt="^--", ms=3, capsize=2,
-                label="$z^*$ of the stable backbone")
     ax.axhline(4, color="k", lw=0.6, ls=":", label="isostatic 4")
     ax.plot([6.2e-6], [3.993], "s", mfc="none", color="0.4", label="seed 004, $I$ = 6.2e-6")
     _log_i(ax)

@@ -434,87 +434,142 @@ def theta1_mohr_coulomb(mu):
 
 
 def microstructure(snapshot, max_c=6):
-    """Network and fabric descriptors of one snapshot (seed 004 §4.1–4.2).
+    """Connectivity of one snapshot (seed 004 §4.1, fig. 7).
 
     Returns
     -------
     dict
         ``P0`` … ``P{max_c}`` (fraction of free grains with exactly c contacts;
-        rattlers = grains without contact, as in fig. 6–7; c > max_c counted in
-        the last), ``z`` = Σ c P_c, ``z_star`` = z/(1 − P₀); ``z_star_backbone``:
-        z* of the stable backbone (grains with fewer than 3 contacts removed
-        iteratively, :func:`micromacro.micro.rattlers`); ``a_c``, ``theta_c``,
-        ``a_n``, ``theta_n`` (eq. 12, tensor method, grain–grain contacts; rad) and
-        ``mu_harmonic`` = ½(a_c |sin 2θ_c| + a_n |sin 2θ_n|) (eq. 15).
+        rattlers = grains without contact, as in figs. 6–7; c > max_c counted in
+        the last), ``z`` = Σ c P_c and ``z_star`` = z/(1 − P₀).
     """
-    from ..micro import anisotropy_tensor, coordination, friction_estimates
+    from ..micro import coordination
 
     net = coordination(snapshot, rule="no_contact")
-    backbone = coordination(snapshot, rule="iterative")
     P = np.zeros(max_c + 1)
     P[:min(len(net.P), max_c + 1)] = net.P[:max_c + 1]
     P[max_c] += net.P[max_c + 1:].sum()
-    aniso = anisotropy_tensor(snapshot)
-    row = {f"P{c}": P[c] for c in range(max_c + 1)}
-    row.update(z=net.z, z_star=net.z_star, z_star_backbone=backbone.z_star, a_c=aniso.a_c, theta_c=aniso.theta_c,
-               a_n=aniso.a_n, theta_n=aniso.theta_n, mu_harmonic=friction_estimates(aniso)["mu_harmonic"])
-    return row
+    return dict({f"P{c}": P[c] for c in range(max_c + 1)}, z=net.z, z_star=net.z_star)
 
 
-def steady_state(fields, bulk, snapshots, scene):
-    """Steady-state rheology and microstructure of one run (seed 004 §3–4).
-
-    Parameters
-    ----------
-    fields : micromacro.cg.Fields
-        Time-averaged profile across the gap over the steady window, with block errors.
-    bulk : bool [g]
-        Profile points of the bulk (away from the walls).
-    snapshots : list of Snapshot
-        The window's snapshots.
-    scene : InertialShear
+def anisotropies(snapshots):
+    """Fabric and force anisotropies of the grain–grain contacts pooled over ``snapshots`` (seed 004 §4.2).
 
     Returns
     -------
     dict
-        ``gamma_dot`` (1/s: slope of the bulk vₓ(y), least squares) and
-        ``I`` = γ̇ d/sqrt(σ_yy/ρ) (eq. 1); from the bulk-averaged stress
-        (contact + kinetic, eq. 2): ``sigma_yy`` (Pa), ``mu`` = |σ_xy|/σ_yy
-        (eq. 3), ``sin_phi_star`` = q/p (eq. 4), ``delta`` (eq. 5),
-        ``theta_1`` (major principal direction, rad), ``theta_1_eq7``
-        (eq. 7 from μ and Δ), ``theta_1_mc`` (Mohr–Coulomb); ``nu`` (bulk solid
-        fraction); each with ``*_err`` (block errors of the profile averaged
-        over the bulk, propagated to first order; snapshot-to-snapshot
-        standard errors for the microstructure); the means of
-        :func:`microstructure` over the snapshots.
+        ``a_c``, ``theta_c``, ``a_n``, ``theta_n`` (eq. 12 by the tensor method,
+        :func:`micromacro.micro.anisotropy_tensor`; angles in rad) and
+        ``mu_harmonic`` = ½(a_c |sin 2θ_c| + a_n |sin 2θ_n|) (eq. 15).
     """
+    from ..micro import anisotropy_tensor, friction_estimates, select_contacts
+
+    contacts = [select_contacts(s) for s in snapshots]
+    a = anisotropy_tensor(np.concatenate([c.normal for c in contacts]), np.concatenate([c.force for c in contacts]))
+    return {"a_c": a.a_c, "theta_c": a.theta_c, "a_n": a.a_n, "theta_n": a.theta_n,
+            "mu_harmonic": friction_estimates(a)["mu_harmonic"]}
+
+
+def bulk_band(snapshot, wall_thickness, d):
+    """y range (m) of the bulk: from wall_thickness/2 + 2 d above the bottom wall's mean height to as far
+    below the top wall's (the wall grains reach ≈ t_w/2 + D_max/2 beyond their mean height)."""
+    y = snapshot.x[:, 1]
+    margin = wall_thickness / 2 + 2 * d
+    return y[snapshot.group == packing.BOTTOM].mean() + margin, y[snapshot.group == packing.TOP].mean() - margin
+
+
+def bulk_only(snapshot, band):
+    """``snapshot`` with its free grains outside ``band`` (y range, m) relabelled as wall grains.
+
+    Statistics of free grains (coordination) then cover the bulk only, their contacts
+    with the relabelled grains counting as wall contacts; fabric statistics, which
+    exclude wall contacts, keep the contacts between bulk grains.
+    """
+    y = snapshot.x[:, 1]
+    group = snapshot.group.copy()
+    outside = (group < 0) & ((y < band[0]) | (y >= band[1]))
+    group[outside & (y < band[0])] = packing.BOTTOM
+    group[outside & (y >= band[1])] = packing.TOP
+    return Snapshot(**{**snapshot.__dict__, "group": group})
+
+
+def _block_stats(samples, derive, n_blocks):
+    """``derive`` of the mean of per-snapshot ``samples`` [k, ...] and its standard error from the spread of
+    ``derive`` over ``n_blocks`` contiguous block means (correlated samples; NaN for fewer than 2 blocks)."""
+    samples = np.asarray(samples, dtype=float)
+    value = derive(samples.mean(axis=0))
+    n_blocks = min(n_blocks, len(samples))
+    if n_blocks < 2:
+        return value, np.full(np.shape(value), np.nan)
+    blocks = np.array([derive(b.mean(axis=0)) for b in np.array_split(samples, n_blocks)])
+    return value, blocks.std(ddof=1, axis=0) / np.sqrt(n_blocks)
+
+
+def steady_state(snapshots, profile, scene, n_blocks):
+    """Steady-state rheology and microstructure of one run (seed 004 §3–4).
+
+    Every snapshot of the steady window is coarse-grained over the bulk slab
+    (:func:`bulk_band`, whole width; :func:`micromacro.cg.cell`: particles by
+    centre, contact segments by their fraction inside, kinetic stress of the
+    fluctuations about the time-averaged ``profile`` velocity, eq. 2 and its
+    footnote); means over the window, standard errors from ``n_blocks``
+    contiguous blocks (:func:`_block_stats`).
+
+    Parameters
+    ----------
+    snapshots : list of Snapshot
+        The window's snapshots.
+    profile : micromacro.cg.Fields
+        Time-averaged velocity profile of the window (the kinetic stress's reference).
+    scene : InertialShear
+    n_blocks : int
+
+    Returns
+    -------
+    dict
+        ``gamma_dot`` (1/s, mass-weighted regression of vₓ on y in the bulk) and
+        ``I`` = γ̇ d/sqrt(σ_yy/ρ) (eq. 1); ``sigma_yy`` (Pa), ``mu`` = |σ_xy|/σ_yy
+        (eq. 3), ``sin_phi_star`` = q/p (eq. 4), ``delta`` (eq. 5), ``theta_1``
+        (major principal direction, rad), ``theta_1_eq7`` (eq. 7 from μ and Δ),
+        ``theta_1_mc`` (Mohr–Coulomb); ``nu`` (bulk solid fraction); each with
+        ``*_err``; the means of :func:`microstructure` over the bulk of the
+        snapshots (:func:`bulk_only`) and :func:`anisotropies` of their contacts
+        pooled over the window, with block errors.
+    """
+    from .. import cg
     from ..micro import stress_analysis
 
-    y = fields.grid["y"][bulk]
-    vx = fields.data["velocity"][bulk, 0]
-    slope, _ = np.polyfit(y, vx, 1)
-    sigma = fields.data["stress"][bulk].mean(axis=0)
-    sigma_err = fields.errors["stress"][bulk].mean(axis=0) if "stress" in fields.errors else np.full((2, 2), np.nan)
-    s = stress_analysis(sigma)
-    syy, sxy, sxx = sigma[1, 1], 0.5 * (sigma[0, 1] + sigma[1, 0]), sigma[0, 0]
-    e_yy, e_xy, e_xx = sigma_err[1, 1], 0.5 * (sigma_err[0, 1] + sigma_err[1, 0]), sigma_err[0, 0]
-    mu, delta = float(s.mu), float(s.delta)
-    row = {"gamma_dot": slope, "I": slope * scene.d / np.sqrt(syy / scene.density), "sigma_yy": syy,
-           "mu": mu, "mu_err": mu * np.hypot(e_xy / sxy, e_yy / syy),
-           "sin_phi_star": float(s.sin_phi_star), "delta": delta,
-           "delta_err": np.hypot(e_xx, sxx * e_yy / syy) / (2 * syy),
-           "theta_1": float(s.theta_sigma), "theta_1_eq7": float(theta1_eq7(mu, delta)),
-           "theta_1_mc": float(theta1_mohr_coulomb(mu))}
-    # sin φ* = sqrt(μ² + Δ²)/(1 + Δ) (eq. 8): its error from those of μ and Δ
-    r = np.hypot(mu, delta)
-    dmu, ddelta = mu / (r * (1 + delta)), (delta / r - r / (1 + delta)) / (1 + delta)
-    row["sin_phi_star_err"] = np.hypot(dmu * row["mu_err"], ddelta * row["delta_err"])
-    nu = fields.data["volume_fraction"][bulk]
-    row["nu"] = float(nu.mean())
-    row["nu_err"] = float(fields.errors["volume_fraction"][bulk].mean()) if "volume_fraction" in fields.errors else np.nan
-    micro = [microstructure(snap) for snap in snapshots]
-    for key in micro[0]:
-        row[key], row[key + "_err"] = (float(v) for v in _sem([m[key] for m in micro]))
+    cells, micro, bulk = [], [], []
+    for snap in snapshots:
+        band = bulk_band(snap, scene.wall_thickness, scene.d)
+        lo, hi = np.array([snap.box_lo[0], band[0]]), np.array([snap.box_hi[0], band[1]])
+        f = cg.cell(snap, lo=lo, hi=hi, v_ref=cg.sample(profile, "velocity", snap.x))
+        cells.append(np.concatenate([f.data["stress"].ravel(), [f.data["volume_fraction"],
+                                                                  f.data["velocity_gradient"][0, 1]]]))
+        bulk.append(bulk_only(snap, band))
+        micro.append(microstructure(bulk[-1]))
+
+    def rheology(c):
+        sigma = c[:4].reshape(2, 2)
+        a = stress_analysis(sigma)
+        mu, delta = float(a.mu), float(a.delta)
+        return np.array([c[5], c[5] * scene.d / np.sqrt(sigma[1, 1] / scene.density), sigma[1, 1], mu,
+                         float(a.sin_phi_star), delta, float(a.theta_sigma), theta1_eq7(mu, delta),
+                         theta1_mohr_coulomb(mu), c[4]])
+
+    names = ("gamma_dot", "I", "sigma_yy", "mu", "sin_phi_star", "delta", "theta_1", "theta_1_eq7", "theta_1_mc", "nu")
+    value, err = _block_stats(cells, rheology, n_blocks)
+    row = {}
+    for k, name in enumerate(names):
+        row[name], row[name + "_err"] = float(value[k]), float(err[k])
+    keys = list(micro[0])
+    value, err = _block_stats([[m[k] for k in keys] for m in micro], lambda v: v, n_blocks)
+    for k, name in enumerate(keys):
+        row[name], row[name + "_err"] = float(value[k]), float(err[k])
+    blocks = [anisotropies(b) for b in np.array_split(np.array(bulk, dtype=object), min(n_blocks, len(bulk)))]
+    for name, value in anisotropies(bulk).items():
+        spread = np.std([b[name] for b in blocks], ddof=1) / np.sqrt(len(blocks)) if len(blocks) > 1 else np.nan
+        row[name], row[name + "_err"] = float(value), float(spread)
     return row
 
 
@@ -590,6 +645,7 @@ def compare_with_paper(table, fits, rcp, probes, reference):
     nu0, nu0_e = _fit_value(fits["nu"], "nu0")
     beta, beta_e = _fit_value(fits["nu"], "beta")
     b, b_e = _fit_value(fits["nu"], "b")
+    z0, z0_e = _fit_value(fits["z_star"], "nu0")
     rcp_e = rcp["nu_p_err"] if rcp["nu_p_err"] is not None else np.nan
     harmonic = np.abs(t["mu"] - t["mu_harmonic"]) / t["mu"]
     worst = harmonic.idxmax()
@@ -604,6 +660,7 @@ def compare_with_paper(table, fits, rcp, probes, reference):
         ("nu_RCP (isotropic frictionless compression at sigma_yy)", 0.8425, rcp["nu_p"], rcp_e, 0.005),
         ("nu0 - nu_RCP (no dilatancy)", 0.0, nu0 - rcp["nu_p"], np.hypot(nu0_e, rcp_e), 0.005),
         (f"z* at the lowest I = {low['I']:.3g} (isostatic)", 4.0, low["z_star"], low["z_star_err"], 0.1),
+        ("z*_0 (eq. 11 form fitted to z*/4, times 4)", 4.0, 4 * z0, 4 * z0_e, 0.1),
         (f"Delta at I = {high['I']:.3g} (paper: I = 0.19)", 0.095, high["delta"], high["delta_err"], 0.03),
         (f"phi = atan mu at I = {high['I']:.3g} (deg; paper: I = 0.19)", 17.1, np.degrees(np.arctan(high["mu"])),
          np.degrees(high["mu_err"] / (1 + high["mu"] ** 2)), 1.5),
@@ -638,7 +695,7 @@ def _probe_rows(probes, reference):
         if len(varied) != 1 or (varied[0] in ("kappa", "n_c") and p[varied[0]] < ref[varied[0]]):
             continue
         key = varied[0]
-        for name, bound in (("mu", 0.01), ("nu", 0.002)):
+        for name, bound in (("mu", 0.01), ("nu", 0.002), ("z_star", 0.1)):
             rows.append((f"{name}({key} = {p[key]:g}) - {name}({key} = {ref[key]:g}) at I = {p['inertial_number']:g}",
                          0.0, p[name] - ref[name], np.hypot(p[name + "_err"], ref[name + "_err"]), bound))
     return rows
