@@ -427,6 +427,7 @@ def cost_accuracy(summary_paths, perf_paths, transient_path, perf_path, scene_cf
     axes[0, 2].axhline(27.0, color="C3", ls=":", lw=1, label="paper $t_S$")
     for ax, label in zip(axes[0], (r"steady $\mu_e$", r"steady $a_c$", r"$(96d/H)^2\,t$ (s): $t_T$ blue, $t_S$ red")):
         ax.set(xscale="log", xlabel="CPU seconds (shear run)", ylabel=label)
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.legend(fontsize=5)
     fig.suptitle(f"S1 speed against accuracy at V_s = {velocity:g} m/s", fontsize=8)
     fig.tight_layout()
