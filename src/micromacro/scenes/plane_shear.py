@@ -17,7 +17,7 @@ Model choices, and why:
 Scaling of the default study against the paper (docs/s1.md has the measured
 comparison). Kept: the inertial number I, κ = k_n/P = 10⁴, μ_c, e, k_t/k_n, the
 polydispersity, P, ρ, d and dt = t_c/50. Changed: the cell, L × H = 40 d × 20 d
-instead of 200 d × 96 d (≈ 800 grains instead of 20 000, 25× fewer), and the
+instead of 200 d × 96 d (≈ 810 grains instead of 20 000, 25× fewer), and the
 simulated time, 2.5 s instead of 40 s. Why: cost. A smaller cell of height H′
 sheared at V′ = V_s H′/H_paper has the paper's nominal shear rate V_s/H_paper,
 hence its nominal inertial number I = (V_s/H_paper) d / sqrt(P/ρ); velocities in
