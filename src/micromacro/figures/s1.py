@@ -8,8 +8,6 @@ import matplotlib.ticker
 import numpy as np
 import pandas as pd
 
-from ..fits import get_law
-from ..scenes.plane_shear import PAPER_TABLE2
 from .style import fit_label, fit_linestyle, new_figure, note_unreliable, save
 
 LABELS = {"mu_prime": r"$\mu'$ (top plate)", "mu_e": r"$\mu_e$ (bulk stress)",
@@ -19,6 +17,9 @@ COLOURS = {"mu_prime": "C0", "mu_e": "C1", "mu_star": "C2"}
 
 def fig13_mu_I(table_path, fits_path, out_path):
     """Steady μ′, μ_e and μ* against I, their μ(I) fits and the paper's table-2 curves (fig. 13)."""
+    from ..fits import get_law
+    from ..scenes.plane_shear import PAPER_TABLE2
+
     table = pd.read_csv(table_path)
     with open(fits_path) as fh:
         reports = json.load(fh)["fits"]
