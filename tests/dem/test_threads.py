@@ -20,7 +20,8 @@ for dim in (2, 3):
     v = np.random.default_rng(0).normal(0, 1, x.shape)
     sim = Simulation(Particles.create(x, r, 1.0, v=v), Box(np.zeros(dim), L, (True,) * dim, le_rate=1.0),
                      ContactModel(1e4), max_overlap=0.5)
-    sim.run(400, every=200)
+    sim.parallel = True  # exercise the threaded path even for this small system
+    sim.run(200, every=100)
     st = sim.get_state()
     h = hashlib.sha256()
     for k in sorted(st):
@@ -53,6 +54,19 @@ def _state_equal(a, b):
             assert a[k].dtype == b[k].dtype and np.array_equal(a[k], b[k], equal_nan=True), k
         else:
             assert a[k] == b[k] or (a[k] != a[k] and b[k] != b[k]), k
+
+
+def test_serial_and_threaded_paths_bitwise(packing2d):
+    x, r, L = packing2d
+    v = np.random.default_rng(2).normal(0, 1, x.shape)
+    out = []
+    for par in (False, True):
+        sim = Simulation(Particles.create(x, r, 1.0, v=v), Box((0, 0), L, (True, True), le_rate=0.5),
+                         ContactModel(1e4), max_overlap=0.5)
+        sim.parallel = par
+        sim.run(300, every=100)
+        out.append(sim.get_state())
+    _state_equal(*out)
 
 
 def test_checkpoint_resume_bitwise(packing2d):

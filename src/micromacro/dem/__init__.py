@@ -37,15 +37,37 @@ Notes for users of the internals: the engine keeps grains in cell-sorted order a
 positions into the periodic box only at neighbour-list builds (between builds a grain may sit
 up to half a skin outside, with its Lees–Edwards velocity remap pending); ``snapshot()`` and
 ``measure()`` are the supported views and return wrapped, externally ordered data. Kernels are
-cached on disk (``NUMBA_CACHE_DIR``); numba checks only the source file of each entry point, so
-after editing a kernel module clear the cache (or key ``NUMBA_CACHE_DIR`` on a hash of the
-sources, see ``micromacro.kernels``).
+cached on disk under ``NUMBA_CACHE_DIR/dem-<hash of the engine's sources>`` (numba alone checks
+only the source file of each entry point, not the modules whose functions it inlined).
 """
-from micromacro.dem.boundaries import FlatWall, RigidWall
-from micromacro.dem.contacts import REGISTRY, ContactModel, collision_time
-from micromacro.dem.guard import StabilityError
-from micromacro.dem.simulation import Simulation
-from micromacro.dem.state import Box, Particles
+import hashlib as _hashlib
+from pathlib import Path as _Path
+
+import numba as _numba
+
+
+def _source_key():
+    """Hash of the engine's sources: the kernels of one version never load another's cache."""
+    h = _hashlib.sha256()
+    here = _Path(__file__).resolve().parent
+    for f in sorted(here.glob("*.py")) + [here.parent / "kernels.py"]:
+        h.update(f.name.encode() + f.read_bytes())
+    return h.hexdigest()[:12]
+
+
+# numba re-validates a cached kernel against its own file only, not against the files of the
+# functions it inlined; keying the cache folder on all engine sources closes that gap.
+_saved_cache_dir = _numba.config.CACHE_DIR
+if _saved_cache_dir:
+    _numba.config.CACHE_DIR = str(_Path(_saved_cache_dir) / f"dem-{_source_key()}")
+try:
+    from micromacro.dem.boundaries import FlatWall, RigidWall
+    from micromacro.dem.contacts import REGISTRY, ContactModel, collision_time
+    from micromacro.dem.guard import StabilityError
+    from micromacro.dem.simulation import Simulation
+    from micromacro.dem.state import Box, Particles
+finally:
+    _numba.config.CACHE_DIR = _saved_cache_dir
 
 __all__ = ["Particles", "Box", "ContactModel", "RigidWall", "FlatWall", "Simulation", "StabilityError",
            "collision_time", "REGISTRY"]

@@ -21,9 +21,10 @@ from collections import namedtuple
 import numpy as np
 
 from micromacro.dem.boundaries import reduce_parts, servo_kick
-from micromacro.dem.forces import pair_forces
+from micromacro.dem.forces import pair_forces, pair_forces_serial
 from micromacro.dem.guard import BLOWUP, OK, OUTSIDE, OVERFLOW, OVERLAP
-from micromacro.dem.integrate import FLAG_BLOWUP, finish_step, first_half, glued_members, move_glued
+from micromacro.dem.integrate import (FLAG_BLOWUP, finish_step, finish_step_serial, first_half, first_half_serial,
+                                      glued_members, move_glued)
 from micromacro.dem.neighbours import build_list, offset_at, sort_and_extract
 from micromacro.kernels import N_CHUNKS, jit
 
@@ -46,16 +47,33 @@ def pair_offset(box, nl, t):
 
 
 @jit()
-def forces_and_kick(ps, box, nl, ws, fl, mdl, bufs, t, dt, hdt, record):
+def _forces(par_, ps, nl, box, mdl, bufs, off, dt, record):
+    if par_:
+        pair_forces(ps, nl, box, mdl.ids, mdl.par, bufs.fbuf, bufs.tbuf, off, dt, record, bufs.ovp)
+    else:
+        pair_forces_serial(ps, nl, box, mdl.ids, mdl.par, bufs.fbuf, bufs.tbuf, off, dt, record, bufs.ovp)
+
+
+@jit()
+def _finish(par_, ps, fl, ws, box, mdl, bufs, dt, record, advance, off):
+    if par_:
+        finish_step(ps, fl, ws, box, mdl.grav, dt, bufs.fbuf, bufs.tbuf, mdl.ids, mdl.par, record, bufs.ovf,
+                    advance, off, bufs.flags, bufs.dmax)
+    else:
+        finish_step_serial(ps, fl, ws, box, mdl.grav, dt, bufs.fbuf, bufs.tbuf, mdl.ids, mdl.par, record, bufs.ovf,
+                           advance, off, bufs.flags, bufs.dmax)
+
+
+@jit()
+def forces_and_kick(ps, box, nl, ws, fl, mdl, bufs, t, dt, hdt, record, par_=False):
     """Forces at time t and the second half kick (``hdt = 0``: forces only, nothing moves).
 
     Returns the largest excess overlap ``delta - max_overlap * (mean diameter)`` of the step
     (> 0: the guard must stop the run).
     """
     off = offset_at(box, t)
-    pair_forces(ps, nl, box, mdl.ids, mdl.par, bufs.fbuf, bufs.tbuf, pair_offset(box, nl, t), dt, record, bufs.ovp)
-    finish_step(ps, fl, ws, box, mdl.grav, 2.0 * hdt, bufs.fbuf, bufs.tbuf, mdl.ids, mdl.par, record, bufs.ovf,
-                False, off, bufs.flags, bufs.dmax)
+    _forces(par_, ps, nl, box, mdl, bufs, pair_offset(box, nl, t), dt, record)
+    _finish(par_, ps, fl, ws, box, mdl, bufs, 2.0 * hdt, record, False, off)
     reduce_parts(ws.part, ws.force)
     reduce_parts(fl.part, fl.force)
     servo_kick(ws, hdt)
@@ -107,7 +125,7 @@ def _after_drift(ps, box, nl, fl, ws, bufs, dt, t):
 
 
 @jit()
-def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record_last):
+def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record_last, par_):
     """Advance ``nsteps`` steps.
 
     Parameters
@@ -120,6 +138,9 @@ def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record
         The first step is a pending one whose drift and rebuild are done (after an overflow).
     record_last : bool
         Record pair forces at the last step (for measurements and snapshots).
+    par_ : bool
+        Run the chunk loops on numba's threads (``prange``) or serially on the calling thread;
+        both run the same fixed chunks, so the bytes are the same either way.
 
     Returns
     -------
@@ -136,7 +157,10 @@ def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record
         ctr[0] += 1
         t = ctr[0] * dt
         clock[0] = t
-        first_half(ps, box, ws, mdl.grav, dt, offset_at(box, t), bufs.flags, bufs.dmax)
+        if par_:
+            first_half(ps, box, ws, mdl.grav, dt, offset_at(box, t), bufs.flags, bufs.dmax)
+        else:
+            first_half_serial(ps, box, ws, mdl.grav, dt, offset_at(box, t), bufs.flags, bufs.dmax)
         status = _after_drift(ps, box, nl, fl, ws, bufs, dt, t)
         if status != OK:
             ctr[1] = status
@@ -144,8 +168,7 @@ def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record
     for s in range(nsteps):
         last = s == nsteps - 1
         record = record_last and last
-        pair_forces(ps, nl, box, mdl.ids, mdl.par, bufs.fbuf, bufs.tbuf, pair_offset(box, nl, clock[0]), dt, record,
-                    bufs.ovp)
+        _forces(par_, ps, nl, box, mdl, bufs, pair_offset(box, nl, clock[0]), dt, record)
         m = -np.inf
         for c in range(N_CHUNKS):
             m = max(m, bufs.ovp[c])
@@ -154,8 +177,7 @@ def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record
             return s
         t_next = (ctr[0] + 1) * dt
         off_next = offset_at(box, t_next)
-        finish_step(ps, fl, ws, box, mdl.grav, dt, bufs.fbuf, bufs.tbuf, mdl.ids, mdl.par, record, bufs.ovf,
-                    not last, off_next, bufs.flags, bufs.dmax)
+        _finish(par_, ps, fl, ws, box, mdl, bufs, dt, record, not last, off_next)
         reduce_parts(ws.part, ws.force)
         reduce_parts(fl.part, fl.force)
         servo_kick(ws, hdt)

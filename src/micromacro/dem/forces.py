@@ -219,6 +219,14 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     return ovmax
 
 
+@jit()
+def _pair_chunk(c, ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax):
+    if ps.x.shape[1] == 2:
+        ovmax[c] = _pairs_2d(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt, record)
+    else:
+        ovmax[c] = _pairs_3d(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt, record)
+
+
 @jit(parallel=True)
 def pair_forces(ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax):
     """Accumulate all pair forces into the per-chunk buffers (which must be zero on entry).
@@ -236,9 +244,12 @@ def pair_forces(ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax):
         Out: largest excess overlap ``delta - max_overlap (r_i + r_j)`` of each chunk (> 0: the
         guard stops the run; -inf without contacts).
     """
-    dim = ps.x.shape[1]
     for c in prange(N_CHUNKS):
-        if dim == 2:
-            ovmax[c] = _pairs_2d(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt, record)
-        else:
-            ovmax[c] = _pairs_3d(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt, record)
+        _pair_chunk(c, ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax)
+
+
+@jit()
+def pair_forces_serial(ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax):
+    """:func:`pair_forces` on the calling thread (same chunks, same bytes; no thread start-up)."""
+    for c in range(N_CHUNKS):
+        _pair_chunk(c, ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax)

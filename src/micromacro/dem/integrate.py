@@ -103,16 +103,31 @@ def _drift_range(ps, grav, dt, w, lim2, i0, i1):
     return bad, m
 
 
+@jit(**HOT)
+def _first_chunk(c, ps, grav, dt, w, lim2, flags, dmax):
+    n = ps.x.shape[0]
+    bad, m = _drift_range(ps, grav, dt, w, lim2, (c * n) // N_CHUNKS, ((c + 1) * n) // N_CHUNKS)
+    flags[c] = bad
+    dmax[c] = m
+
+
 @jit(fastmath=FASTMATH, parallel=True)
 def first_half(ps, box, ws, grav, dt, off, flags, dmax):
-    """Kick + drift + wrap of all grains; ``flags``, ``dmax`` [N_CHUNKS] out (guard flag, max |disp|^2)."""
-    n = ps.x.shape[0]
+    """Kick + drift of all grains; ``flags``, ``dmax`` [N_CHUNKS] out (guard flag, max |disp|^2)."""
     vlim = 0.5 * box.geo[2] / dt
     w = wgeom(box, off)
     for c in prange(N_CHUNKS):
-        bad, m = _drift_range(ps, grav, dt, w, vlim * vlim, (c * n) // N_CHUNKS, ((c + 1) * n) // N_CHUNKS)
-        flags[c] = bad
-        dmax[c] = m
+        _first_chunk(c, ps, grav, dt, w, vlim * vlim, flags, dmax)
+    move_glued(ps, ws, box, dt, off, flags, dmax)
+
+
+@jit(fastmath=FASTMATH)
+def first_half_serial(ps, box, ws, grav, dt, off, flags, dmax):
+    """:func:`first_half` on the calling thread (same chunks, same bytes)."""
+    vlim = 0.5 * box.geo[2] / dt
+    w = wgeom(box, off)
+    for c in range(N_CHUNKS):
+        _first_chunk(c, ps, grav, dt, w, vlim * vlim, flags, dmax)
     move_glued(ps, ws, box, dt, off, flags, dmax)
 
 
@@ -154,6 +169,21 @@ def glued_members(ps, ws):
             k += 1
 
 
+@jit(**HOT)
+def _finish_chunk(c, ps, fl, ws, grav, dt, fbuf, tbuf, model, par, record, ovf, advance, w, lim2, mo, flags, dmax):
+    n = ps.x.shape[0]
+    i0 = (c * n) // N_CHUNKS
+    i1 = ((c + 1) * n) // N_CHUNKS
+    ovf[c] = _finish_range(c, i0, i1, ps, fl, ws, grav, 0.5 * dt, fbuf, tbuf, model, par, dt, record, mo)
+    if advance:
+        bad, m = _drift_range(ps, grav, dt, w, lim2, i0, i1)
+        flags[c] = bad
+        dmax[c] = m
+    else:
+        flags[c] = 0
+        dmax[c] = 0.0
+
+
 @jit(fastmath=FASTMATH, parallel=True)
 def finish_step(ps, fl, ws, box, grav, dt, fbuf, tbuf, model, par, record, ovf, advance, off, flags, dmax):
     """Merge forces, add flat walls, second half kick; then, if ``advance``, kick + drift of the free grains.
@@ -163,20 +193,21 @@ def finish_step(ps, fl, ws, box, grav, dt, fbuf, tbuf, model, par, record, ovf, 
     Lees–Edwards shift at the time reached by the drift. With ``dt = 0`` nothing moves (forces
     only).
     """
-    n = ps.x.shape[0]
     vlim = 0.5 * box.geo[2] / dt if dt > 0 else np.inf
     w = wgeom(box, off)
     for c in prange(N_CHUNKS):
-        i0 = (c * n) // N_CHUNKS
-        i1 = ((c + 1) * n) // N_CHUNKS
-        ovf[c] = _finish_range(c, i0, i1, ps, fl, ws, grav, 0.5 * dt, fbuf, tbuf, model, par, dt, record, box.geo[3])
-        if advance:
-            bad, m = _drift_range(ps, grav, dt, w, vlim * vlim, i0, i1)
-            flags[c] = bad
-            dmax[c] = m
-        else:
-            flags[c] = 0
-            dmax[c] = 0.0
+        _finish_chunk(c, ps, fl, ws, grav, dt, fbuf, tbuf, model, par, record, ovf, advance, w, vlim * vlim,
+                      box.geo[3], flags, dmax)
+
+
+@jit(fastmath=FASTMATH)
+def finish_step_serial(ps, fl, ws, box, grav, dt, fbuf, tbuf, model, par, record, ovf, advance, off, flags, dmax):
+    """:func:`finish_step` on the calling thread (same chunks, same bytes)."""
+    vlim = 0.5 * box.geo[2] / dt if dt > 0 else np.inf
+    w = wgeom(box, off)
+    for c in range(N_CHUNKS):
+        _finish_chunk(c, ps, fl, ws, grav, dt, fbuf, tbuf, model, par, record, ovf, advance, w, vlim * vlim,
+                      box.geo[3], flags, dmax)
 
 
 @jit(**HOT)

@@ -8,6 +8,7 @@ converting the internal (cell-sorted) state to the external order of measurement
 snapshots and checkpoints (:meth:`Simulation.get_state` / :meth:`Simulation.from_state`, which
 resume bitwise identically).
 """
+import numba
 import numpy as np
 
 from micromacro.dem.boundaries import FlatWall, RigidWall, flat_arrays, wall_arrays
@@ -21,6 +22,8 @@ from micromacro.dem.neighbours import allocate, build_list, grid_for, regrow
 from micromacro.dem.state import Box, Particles, PState
 from micromacro.io.snapshot import Contacts, Snapshot
 
+#: Systems smaller than this run their chunk loops on the calling thread (same bytes either way).
+PARALLEL_MIN = 2000
 #: Version of the :meth:`Simulation.get_state` layout (checked by :meth:`Simulation.from_state`).
 STATE_VERSION = 2
 _PS_FIELDS = PState._fields
@@ -73,6 +76,9 @@ class Simulation:
     Attributes
     ----------
     t, step, dt, t_c : float, int, float, float
+    parallel : bool or None
+        Run the chunk loops on numba's threads (None: when ``n >= PARALLEL_MIN`` and more than
+        one thread is available). The work split is fixed, so the result is the same either way.
     """
 
     def __init__(self, particles, box, model, walls=(), flat_walls=(), gravity=None, n_c=50, dt=None, skin=0.2,
@@ -137,6 +143,7 @@ class Simulation:
         self._clock = np.array([0.0, self.dt])
         self._ctr = np.zeros(4, np.int64)
         self.n, self.dim = n, dim
+        self.parallel = None  # None: threads when n >= PARALLEL_MIN; True / False to force
 
     def _grow(self, needed):
         self._nl = regrow(self._nl, int(needed * 1.25) + 64)
@@ -187,7 +194,7 @@ class Simulation:
             done, resume = 0, False
             while True:
                 done += run_chunk(self._ps, self._boxp, self._nl, self._ws, self._fl, self._mdl, self._bufs,
-                                  self._clock, self._ctr, k - done, resume, True)
+                                  self._clock, self._ctr, k - done, resume, True, self._parallel())
                 status = int(self._ctr[1])
                 if status == OVERFLOW:
                     self._grow(self._nl.info[2])
@@ -201,6 +208,13 @@ class Simulation:
             if callback is not None:
                 callback(self)
         return self
+
+    def _parallel(self):
+        """Use numba's threads for this system? Not for small ones, where starting a parallel
+        region (twice a step) costs more than it saves -- milliseconds on a loaded machine."""
+        if self.parallel is not None:
+            return bool(self.parallel) and numba.get_num_threads() > 1
+        return numba.get_num_threads() > 1 and self.n >= PARALLEL_MIN
 
     def _fail(self, status):
         m = self._measure_raw()[0]
