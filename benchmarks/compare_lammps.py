@@ -82,11 +82,17 @@ def run_lammps(lmp, name, sim, steps, nproc, workdir):
     gn, gt = bench.model(dim).rates(None)
     vars_ = dict(data=str(data), kn=bench.KN, kt=bench.KN * bench.KT_RATIO, gamman=gn, gammat=gt, xmu=bench.MU,
                  dt=sim.dt, skin=bench.SKIN, rate=bench.RATE, steps=steps, thermo=max(steps // 10, 1))
-    cmd = ([shutil.which("mpirun") or "mpirun", "-np", str(nproc)] if nproc > 1 else []) + [lmp, "-in", str(HERE / ("r2.in" if dim == 2 else "r3.in")), "-log", str(Path(workdir) / f"{name}.log"), "-screen", "none"]
+    cmd = [lmp, "-in", str(HERE / ("r2.in" if dim == 2 else "r3.in")), "-log", str(Path(workdir) / f"{name}.log"),
+           "-screen", "none"]
     for k, val in vars_.items():
         cmd += ["-var", k, f"{val:.17g}" if isinstance(val, float) else str(val)]
     if nproc > 1:
-        cmd[1:1] = ["--allow-run-as-root", "--oversubscribe"] if "mpirun" in cmd[0] else []
+        # the mpirun beside the LAMMPS executable (the pip wheel brings MPICH's), else the one on PATH
+        mpirun = Path(lmp).with_name("mpirun")
+        mpirun = str(mpirun) if mpirun.exists() else (shutil.which("mpirun") or "mpirun")
+        version = subprocess.run([mpirun, "--version"], capture_output=True, text=True).stdout
+        extra = ["--allow-run-as-root", "--oversubscribe"] if "Open MPI" in version else []
+        cmd = [mpirun, *extra, "-np", str(nproc)] + cmd
     subprocess.run(cmd, check=True, cwd=workdir)
     log = (Path(workdir) / f"{name}.log").read_text()
     loop = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", log)
