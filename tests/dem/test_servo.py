@@ -1,5 +1,6 @@
 """Validation 7: a packing under a force-controlled wall relaxes to the set normal stress (1 %)."""
 import numpy as np
+import pytest
 
 from micromacro.dem import Box, ContactModel, Particles, RigidWall, Simulation
 
@@ -35,3 +36,25 @@ def test_servo_wall_reaches_set_stress():
     assert np.mean(f_top) / (P * W) - 1 == np.clip(np.mean(f_top) / (P * W) - 1, -0.01, 0.01)
     assert abs(np.mean(f_bot) / (-P * W) - 1) < 0.01
     assert y[-1] < 0 and np.ptp(y) < 1e-3  # the wall came down and rests
+
+
+def test_sliding_wall_moves_rigidly_across_periodic_boundary():
+    W = 6.0
+    wall_x = np.arange(6) + 0.5
+    x = np.r_[np.c_[wall_x, np.full(6, 0.5)], np.c_[wall_x, np.full(6, 1.6)], np.c_[wall_x, np.full(6, 2.7)]]
+    group = np.r_[np.zeros(6), -np.ones(6), np.ones(6)].astype(np.int32)
+    p = Particles.create(x, 0.5, 1.0, group=group)
+    walls = [RigidWall(0, (0.0, 0.0)), RigidWall(1, (6.0, -0.05))]
+    sim = Simulation(p, Box((0.0, 0.0), (W, 5.0), (True, False)), ContactModel(1e4, restitution=0.5, mu=0.4),
+                     walls=walls, max_overlap=0.2)
+    sim.run(3000, every=1000)
+    snap = sim.snapshot()
+    shift = sim.measure()["wall_position"][1]
+    assert shift[0] == pytest.approx(6.0 * sim.t) and shift[0] > W  # crossed the periodic boundary
+    expect = x[group == 1] + shift
+    expect[:, 0] = np.mod(expect[:, 0], W)
+    got = snap.x[group == 1]
+    dx = (got[:, 0] - expect[:, 0] + 0.5 * W) % W - 0.5 * W
+    np.testing.assert_allclose(dx, 0.0, atol=1e-9)
+    np.testing.assert_allclose(got[:, 1], expect[:, 1], atol=1e-9)
+    np.testing.assert_allclose(snap.v[group == 1], np.tile([6.0, -0.05], (6, 1)))
