@@ -315,12 +315,18 @@ def law_3d(nx, ny, nz, delta, vx, vy, vz, wx, wy, wz, meff, hx, hy, hz, ids, pr,
             hx -= hn * nx
             hy -= hn * ny
             hz -= hn * nz
-            p2 = hx * hx + hy * hy + hz * hz
-            if p2 > 0.0:
-                s = np.sqrt(h2 / p2)
-                hx *= s
-                hy *= s
-                hz *= s
+            # rescale to the old length: s = 1/sqrt(1 - q), q = hn^2/h2 (~1e-7 per step: the
+            # normal turns little in one step); the series is exact to round-off for q < 1e-5
+            q = hn * hn / h2
+            if q < 1e-5:
+                s = 1.0 + q * (0.5 + 0.375 * q)
+            elif q < 1.0:
+                s = 1.0 / np.sqrt(1.0 - q)
+            else:
+                s = 0.0
+            hx *= s
+            hy *= s
+            hz *= s
         hx += tx * dt
         hy += ty * dt
         hz += tz * dt
