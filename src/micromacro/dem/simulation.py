@@ -30,6 +30,13 @@ _PS_FIELDS = PState._fields
 _NL_SAVED = ("start", "chunk", "info", "finfo")
 
 
+def _text(v):
+    """A string from a state entry (str, bytes or a 0-d array, e.g. read back from HDF5)."""
+    if isinstance(v, np.ndarray):
+        v = v.item()
+    return v.decode() if isinstance(v, bytes) else str(v)
+
+
 def _lightest_pair(mass, group):
     free = np.sort(mass[group < 0])
     if free.size >= 2:
@@ -412,7 +419,7 @@ class Simulation:
         mk = {k[6:]: s[k] for k in s if k.startswith("model_")}
         mk = {k: (None if isinstance(v, float) and np.isnan(v) else (v.item() if isinstance(v, np.generic) else v))
               for k, v in mk.items()}
-        mk = {k: (str(v) if k in ("normal", "damping", "tangential", "rolling", "cohesion") else v) for k, v in mk.items()}
+        mk = {k: (_text(v) if k in ("normal", "damping", "tangential", "rolling", "cohesion") else v) for k, v in mk.items()}
         model = ContactModel(**mk)
         walls = [RigidWall(int(w[0]), tuple(s["ws_vel"][k]), None if w[1] < 0 else int(w[1]), float(w[2]),
                            None if np.isnan(w[3]) else float(w[3]), float(w[4])) for k, w in enumerate(s["walls"])]
@@ -420,7 +427,7 @@ class Simulation:
         self = cls.__new__(cls)
         grav = np.asarray(s["gravity"])
         self._configure(p, box, model, walls, flats, grav, float(s["n_c"]), float(s["dt"]), float(s["skin"]),
-                        float(s["max_overlap"]), bool(s["measure_kinetic"]), str(s.get("rebuild_rule", "affine")))
+                        float(s["max_overlap"]), bool(s["measure_kinetic"]), _text(s.get("rebuild_rule", "affine")))
         for f in _PS_FIELDS:
             getattr(self._ps, f)[...] = s[f"ps_{f}"]
         npair = len(s["nl_j"])
