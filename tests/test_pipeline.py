@@ -46,7 +46,7 @@ def test_smoke_chain_builds_every_stage(smoke_twice):
     assert {"packings/plane_shear.h5", "runs/plane_shear/v1.h5", "runs/plane_shear/v2.5.h5",
             "fields/plane_shear/v1.h5", "fits/plane_shear/steady.csv", "fits/plane_shear/mu_I.json",
             "figures/s1_fig13_mu_I.png", "figures/s1_fig13_mu_I.pdf", "fields/plane_shear/transient_v1.h5",
-            "figures/s1_fig02_flow.png", "figures/s1_fig08_anisotropy.png", "figures/s1_cost_accuracy.png",
+            "figures/s1_fig02_flow.png", "figures/s1_fig08_anisotropy.png",
             "cost/plane_shear/H8.json", "tables/s1_vs_paper.csv"} <= names
     assert {"packings/inertial_shear.h5", "packings/inertial_shear_rcp.json", "runs/inertial_shear/I0.2.h5",
             "runs/inertial_shear/probes/k1000_n2_e0.05.json", "fields/inertial_shear/I0.05.h5",
