@@ -8,6 +8,8 @@ converting the internal (cell-sorted) state to the external order of measurement
 snapshots and checkpoints (:meth:`Simulation.get_state` / :meth:`Simulation.from_state`, which
 resume bitwise identically).
 """
+import time
+
 import numba
 import numpy as np
 
@@ -24,6 +26,9 @@ from micromacro.io.snapshot import Contacts, Snapshot
 
 #: Systems smaller than this run their chunk loops on the calling thread (same bytes either way).
 PARALLEL_MIN = 2000
+#: Automatic thread choice: re-time the serial and threaded paths every this many chunks.
+AUTO_RETUNE = 50
+AUTO_MIN_STEPS = 20
 #: Version of the :meth:`Simulation.get_state` layout (checked by :meth:`Simulation.from_state`).
 STATE_VERSION = 2
 _PS_FIELDS = PState._fields
@@ -84,8 +89,9 @@ class Simulation:
     ----------
     t, step, dt, t_c : float, int, float, float
     parallel : bool or None
-        Run the chunk loops on numba's threads (None: when ``n >= PARALLEL_MIN`` and more than
-        one thread is available). The work split is fixed, so the result is the same either way.
+        Run the chunk loops on numba's threads (True), on the calling thread (False), or let the
+        run time both and keep the faster (None, the default; see ``_parallel``). The work split
+        is fixed, so the result is the same either way.
     """
 
     def __init__(self, particles, box, model, walls=(), flat_walls=(), gravity=None, n_c=50, dt=None, skin=0.2,
@@ -150,7 +156,8 @@ class Simulation:
         self._clock = np.array([0.0, self.dt])
         self._ctr = np.zeros(4, np.int64)
         self.n, self.dim = n, dim
-        self.parallel = None  # None: threads when n >= PARALLEL_MIN; True / False to force
+        self.parallel = None  # None: automatic (see _parallel); True / False to force
+        self._auto_par, self._auto_left = None, 0
 
     def _grow(self, needed):
         self._nl = regrow(self._nl, int(needed * 1.25) + 64)
@@ -198,30 +205,61 @@ class Simulation:
         left = nsteps
         while left > 0:
             k = min(every, left)
-            done, resume = 0, False
-            while True:
-                done += run_chunk(self._ps, self._boxp, self._nl, self._ws, self._fl, self._mdl, self._bufs,
-                                  self._clock, self._ctr, k - done, resume, True, self._parallel())
-                status = int(self._ctr[1])
-                if status == OVERFLOW:
-                    self._grow(self._nl.info[2])
-                    build_list(self._ps, self._nl, self._boxp)
-                    resume = True
-                    continue
-                if status != OK:
-                    self._fail(status)
-                break
+            par = self._parallel()
+            if par is None and k < AUTO_MIN_STEPS:
+                par = bool(self._auto_par)
+            if par is None:  # let the machine decide: time both paths on this chunk
+                k1 = k // 2
+                t0 = time.perf_counter()
+                self._advance(k1, True)
+                t1 = time.perf_counter()
+                self._advance(k - k1, False)
+                t2 = time.perf_counter()
+                self._auto_par = (t1 - t0) / k1 < (t2 - t1) / (k - k1)
+                self._auto_left = AUTO_RETUNE
+            else:
+                self._advance(k, par)
+                self._auto_left -= 1
             left -= k
             if callback is not None:
                 callback(self)
         return self
 
+    def _advance(self, k, par):
+        """Exactly ``k`` steps in one compiled chunk (regrowing the list on overflow)."""
+        done, resume = 0, False
+        while True:
+            done += run_chunk(self._ps, self._boxp, self._nl, self._ws, self._fl, self._mdl, self._bufs,
+                              self._clock, self._ctr, k - done, resume, True, par)
+            status = int(self._ctr[1])
+            if status == OVERFLOW:
+                self._grow(self._nl.info[2])
+                build_list(self._ps, self._nl, self._boxp)
+                resume = True
+                continue
+            if status != OK:
+                self._fail(status)
+            return
+
     def _parallel(self):
-        """Use numba's threads for this system? Not for small ones, where starting a parallel
-        region (twice a step) costs more than it saves -- milliseconds on a loaded machine."""
+        """Use numba's threads for the next chunk? True / False, or None: time both on this chunk.
+
+        Forced by :attr:`parallel`; otherwise serial below ``PARALLEL_MIN`` grains or with one
+        thread, and for larger systems whichever path was faster when last timed (re-timed every
+        ``AUTO_RETUNE`` chunks of at least ``AUTO_MIN_STEPS`` steps): starting a parallel region
+        twice a step costs microseconds on an idle machine but milliseconds when the cores are
+        shared with other jobs. Both paths give the same bytes, so the choice never changes a
+        result.
+        """
+        if numba.get_num_threads() < 2:
+            return False
         if self.parallel is not None:
-            return bool(self.parallel) and numba.get_num_threads() > 1
-        return numba.get_num_threads() > 1 and self.n >= PARALLEL_MIN
+            return bool(self.parallel)
+        if self.n < PARALLEL_MIN:
+            return False
+        if self._auto_par is None or self._auto_left <= 0:
+            return None
+        return self._auto_par
 
     def _fail(self, status):
         m = self._measure_raw()[0]
