@@ -1,5 +1,4 @@
 """Shared small scenes for the engine tests (kept small: the whole suite must stay fast)."""
-import numpy as np
 import pytest
 
 from micromacro.dem.prepare import random_packing

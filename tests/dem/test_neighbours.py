@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from micromacro.dem import Box, ContactModel, Particles, Simulation
-from micromacro.dem.engine import forces_and_kick, offset_at, rebuild
+from micromacro.dem.engine import forces_and_kick, rebuild
 from tests import naive_dem
 
 SKIN = 0.2

@@ -1,9 +1,7 @@
 """Determinism: bitwise identical trajectories for 1 and 2 threads; checkpoint/resume is exact."""
-import hashlib
 import os
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 
