@@ -428,14 +428,15 @@ def inertial_shear_probe(inputs, outputs, params, wildcards, log=None, threads=1
     record = {"kappa": kappa, "n_c": n_c, "restitution": e, "inertial_number": probe["inertial_number"]}
     try:
         sim, series, snapshots, wall = _s2_shear(scene, packing, probe["inertial_number"], probe["strain"],
-                                                 dict(cfg, snapshots=10), logger, label)
+                                                 dict(cfg, snapshots=20), logger, label)
     except StabilityError as exc:
         logger.info("refused: %s", exc)
         record.update(status="refused", reason=exc.reason, dt_over_tc=exc.dt_over_tc, max_overlap=exc.max_overlap,
                       step=exc.step)
         wall, steps, n = 0.0, exc.step, packing.n
     else:
-        record.update(status="ok", dt_over_tc=sim.dt / sim.t_c, steps=sim.step, **s2.probe_summary(series, snapshots, cfg["coarse_grain"]["steady_from"]))
+        summary = s2.probe_summary(series, snapshots, cfg["coarse_grain"]["steady_from"], cfg["coarse_grain"]["blocks"])
+        record.update(status="ok", dt_over_tc=sim.dt / sim.t_c, steps=sim.step, **summary)
         steps, n = sim.step, sim.n
     write_json(outputs["probe"], {"provenance": provenance(params), **record})
     _perf(outputs["perf"], label, wall, steps, n, threads)

@@ -86,13 +86,14 @@ def _row(I, mu, nu, z_star):
 
 
 def _report(**values):
-    return {"params": {k: {"value": v, "stderr": 0.001} for k, v in values.items()}}
+    return {"params": {k: {"value": v, "stderr": 0.001} for k, v in values.items()}, "reliable": True, "why": []}
 
 
 def test_comparison_table_verdicts_and_probe_rows():
     table = pd.DataFrame([_row(1e-3, 0.115, 0.84, 3.95), _row(0.19, 0.31, 0.77, 1.0)])
     fits = {"mu": _report(mu0=0.105, a=0.6, alpha=0.7), "sin_phi_star": _report(mu0=0.1, a=0.5, alpha=0.5),
-            "nu": _report(nu0=0.838, b=0.2, beta=0.7), "z_star": _report(nu0=0.99, b=0.5, beta=0.4)}
+            "nu": _report(nu0=0.838, b=0.2, beta=0.7),
+            "z_star": dict(_report(nu0=1.0, b=0.5, beta=0.4), reliable=False, why=["nu0 = 1 sits at its bound 1"])}
     rcp = {"nu_p": 0.836, "nu_p_err": 0.001}
     ref = {"kappa": 1e4, "n_c": 25, "restitution": 0.05, "status": "ok", "inertial_number": 0.01,
            "mu": 0.12, "mu_err": 0.003, "nu": 0.836, "nu_err": 0.0005, "z_star": 3.1, "z_star_err": 0.02}
@@ -103,7 +104,8 @@ def test_comparison_table_verdicts_and_probe_rows():
     verdict = dict(zip(out["quantity"], out["ok"]))
     assert verdict["mu0 (eq. 10 fit)"] and not verdict["alpha (eq. 10 fit)"]  # 0.7 - 0.52 > 0.1
     assert verdict["nu0 (eq. 11 fit)"] and not verdict["nu_RCP (isotropic frictionless compression at sigma_yy)"]
-    assert verdict["z* at the lowest I = 0.001 (isostatic)"] and verdict["z*_0 (eq. 11 form fitted to z*/4, times 4)"]
+    assert verdict["z* at the lowest I = 0.001 (isostatic)"]
+    assert not verdict["z*_0 (eq. 11 form fitted to z*/4, times 4) [fit unreliable: nu0 = 1 sits at its bound 1]"]
     kappa_rows = [q for q in out["quantity"] if q.startswith("mu(kappa")]
     assert kappa_rows == ["mu(kappa = 100000) - mu(kappa = 10000) at I = 0.01"]  # softer and refused: not rows
     assert verdict[kappa_rows[0]]

@@ -416,13 +416,6 @@ def series_sample(sim, gap0):
 
 
 # --------------------------------------------------------------------- analysis
-def _sem(values):
-    """Mean and standard error of the mean of independent samples (NaN error for fewer than 2)."""
-    values = np.asarray(values, dtype=float)
-    err = values.std(ddof=1, axis=0) / np.sqrt(len(values)) if len(values) > 1 else np.full(values.shape[1:], np.nan)
-    return values.mean(axis=0), err
-
-
 def theta1_eq7(mu, delta):
     """Major principal direction θ₁ = π − atan[(sqrt(tan²φ + Δ²) − Δ)/tan φ] (rad; seed 004 eq. 7), tan φ = μ."""
     return np.pi - np.arctan((np.sqrt(mu**2 + delta**2) - delta) / mu)
@@ -573,24 +566,23 @@ def steady_state(snapshots, profile, scene, n_blocks):
     return row
 
 
-def probe_summary(series, snapshots, steady_from):
+def probe_summary(series, snapshots, steady_from, n_blocks):
     """Steady μ, ν, z* of a stability probe from its series and snapshots.
 
     ``mu`` = ⟨σ_xy⟩/⟨σ_yy⟩ at the top wall over the steady window
-    (t ≥ ``steady_from`` · t_end; block error of the ratio of the series);
-    ``nu``: solid fraction between the walls (:func:`micromacro.packing.solid_fraction`)
-    and ``z_star`` (:func:`microstructure`), means and standard errors over the window's snapshots.
+    (t ≥ ``steady_from`` · t_end); ``nu``: solid fraction between the walls
+    (:func:`micromacro.packing.solid_fraction`) and ``z_star`` (:func:`microstructure`)
+    of the window's snapshots; standard errors from ``n_blocks`` blocks (:func:`_block_stats`).
     """
-    from .plane_shear import _block_error
-
     t = np.asarray(series["t"])
     window = t >= steady_from * t[-1]
-    sxy, syy = np.asarray(series["sigma_xy"])[window], np.asarray(series["sigma_yy"])[window]
+    stress = np.column_stack([np.asarray(series["sigma_xy"])[window], np.asarray(series["sigma_yy"])[window]])
+    mu, mu_err = _block_stats(stress, lambda m: m[0] / m[1], n_blocks)
     snaps = [s for s in snapshots if s.t >= steady_from * t[-1]]
-    nu, nu_err = _sem([packing.solid_fraction(s) for s in snaps])
-    z, z_err = _sem([microstructure(s)["z_star"] for s in snaps])
-    return {"mu": float(sxy.mean() / syy.mean()), "mu_err": float(_block_error(sxy / syy.mean())),
-            "nu": float(nu), "nu_err": float(nu_err), "z_star": float(z), "z_star_err": float(z_err)}
+    state = [[packing.solid_fraction(s), microstructure(s)["z_star"]] for s in snaps]
+    (nu, z), (nu_err, z_err) = _block_stats(state, lambda v: v, n_blocks)
+    return {"mu": float(mu), "mu_err": float(mu_err), "nu": float(nu), "nu_err": float(nu_err), "z_star": float(z),
+            "z_star_err": float(z_err)}
 
 
 #: Table 1 of seed 004 for disks (I; φ, φ*, θ₁ by eq. 7 and Mohr–Coulomb's θ₁ in degrees; Δ).
@@ -623,11 +615,17 @@ def _fit_value(report, name):
     return p["value"], p["stderr"] if p["stderr"] is not None else np.nan
 
 
+def _unreliable(report):
+    """Suffix naming why a fit is unreliable (empty for a reliable one)."""
+    return "" if report["reliable"] else " [fit unreliable: " + "; ".join(report["why"]) + "]"
+
+
 def compare_with_paper(table, fits, rcp, probes, reference):
     """Rows ``quantity, paper, measured, uncertainty, bound, ok`` for every number seed 004 reports for disks.
 
     ``ok`` when |measured − paper| ≤ max(bound, 2 · uncertainty) (uncertainty:
-    one standard error; NaN when not estimable, then the bound alone decides).
+    one standard error; NaN when not estimable, then the bound alone decides)
+    and the number does not come from an unreliable fit (named in the quantity).
     Bounds: the issue's (μ₀ ± 0.01, ν₀ ± 0.005, α ± 0.1, z* ± 0.1), else
     stated per row. Quantities the paper gives at an I this study does not
     reach are compared at the nearest I reached (named in the quantity).
@@ -650,17 +648,17 @@ def compare_with_paper(table, fits, rcp, probes, reference):
     harmonic = np.abs(t["mu"] - t["mu_harmonic"]) / t["mu"]
     worst = harmonic.idxmax()
     rows = [
-        ("mu0 (eq. 10 fit)", 0.100, mu0, mu0_e, 0.01),
-        ("alpha (eq. 10 fit)", 0.52, alpha, alpha_e, 0.1),
-        ("a (eq. 10 fit)", 0.54, a, a_e, 0.15),
-        ("sin phi*_0 (eq. 10 law fitted to sin phi*)", 0.099, sp0, sp0_e, 0.01),
-        ("nu0 (eq. 11 fit)", 0.8425, nu0, nu0_e, 0.005),
-        ("b (eq. 11 fit)", 0.19, b, b_e, 0.05),
-        ("beta (eq. 11 fit)", 0.71, beta, beta_e, 0.15),
+        ("mu0 (eq. 10 fit)" + _unreliable(fits["mu"]), 0.100, mu0, mu0_e, 0.01),
+        ("alpha (eq. 10 fit)" + _unreliable(fits["mu"]), 0.52, alpha, alpha_e, 0.1),
+        ("a (eq. 10 fit)" + _unreliable(fits["mu"]), 0.54, a, a_e, 0.15),
+        ("sin phi*_0 (eq. 10 law fitted to sin phi*)" + _unreliable(fits["sin_phi_star"]), 0.099, sp0, sp0_e, 0.01),
+        ("nu0 (eq. 11 fit)" + _unreliable(fits["nu"]), 0.8425, nu0, nu0_e, 0.005),
+        ("b (eq. 11 fit)" + _unreliable(fits["nu"]), 0.19, b, b_e, 0.05),
+        ("beta (eq. 11 fit)" + _unreliable(fits["nu"]), 0.71, beta, beta_e, 0.15),
         ("nu_RCP (isotropic frictionless compression at sigma_yy)", 0.8425, rcp["nu_p"], rcp_e, 0.005),
         ("nu0 - nu_RCP (no dilatancy)", 0.0, nu0 - rcp["nu_p"], np.hypot(nu0_e, rcp_e), 0.005),
         (f"z* at the lowest I = {low['I']:.3g} (isostatic)", 4.0, low["z_star"], low["z_star_err"], 0.1),
-        ("z*_0 (eq. 11 form fitted to z*/4, times 4)", 4.0, 4 * z0, 4 * z0_e, 0.1),
+        ("z*_0 (eq. 11 form fitted to z*/4, times 4)" + _unreliable(fits["z_star"]), 4.0, 4 * z0, 4 * z0_e, 0.1),
         (f"Delta at I = {high['I']:.3g} (paper: I = 0.19)", 0.095, high["delta"], high["delta_err"], 0.03),
         (f"phi = atan mu at I = {high['I']:.3g} (deg; paper: I = 0.19)", 17.1, np.degrees(np.arctan(high["mu"])),
          np.degrees(high["mu_err"] / (1 + high["mu"] ** 2)), 1.5),
@@ -676,7 +674,7 @@ def compare_with_paper(table, fits, rcp, probes, reference):
     rows += _probe_rows(probes, reference)
     out = pd.DataFrame(rows, columns=["quantity", "paper", "measured", "uncertainty", "bound"])
     tol = np.maximum(out["bound"], 2 * out["uncertainty"].fillna(0.0))
-    out["ok"] = np.abs(out["measured"] - out["paper"]) <= tol
+    out["ok"] = (np.abs(out["measured"] - out["paper"]) <= tol) & ~out["quantity"].str.contains("fit unreliable")
     return out
 
 
