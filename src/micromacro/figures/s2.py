@@ -19,6 +19,13 @@ PAPER_RCP = (0.8425, 0.0008)
 PAPER_STYLE = dict(color="0.45", ls=":", lw=1)
 
 
+def _title(fig, text):
+    """Suptitle ``text`` above panels laid out tightly beneath it (:func:`save` skips the layout of a figure
+    with texts)."""
+    fig.suptitle(text, fontsize=8)
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
+
+
 def _read_fits(path):
     with open(path) as fh:
         return json.load(fh)["fits"]
@@ -100,7 +107,7 @@ def fig03_delta(table_path, angles_path, out_path):
     _log_i(ax)
     ax.set_ylabel(r"$\theta_1$ (deg)")
     ax.legend(fontsize=5.5)
-    fig.suptitle("S2 normal-stress difference and principal direction (seed 004 fig. 3, table 1)", fontsize=8)
+    _title(fig, "S2 normal-stress difference and principal direction (seed 004 fig. 3, table 1)")
     save(fig, out_path)
 
 
@@ -127,7 +134,7 @@ def fig04_mu_I(table_path, fits_path, out_path):
             ax.set_xlim(0, grid[-1])
         ax.set_ylim(0, None)
     axes[0, 0].legend(fontsize=5.5, loc="lower right")
-    fig.suptitle("S2 internal friction (seed 004 fig. 4, eq. 10)", fontsize=8)
+    _title(fig, "S2 internal friction (seed 004 fig. 4, eq. 10)")
     note_unreliable(fig, {k: reports[k] for k in ("mu", "sin_phi_star")})
     save(fig, out_path)
 
@@ -177,7 +184,7 @@ def _draw_network(ax, snap):
     xi, xj = snap.x[c.i[keep]], snap.x[c.i[keep]] + c.branch[keep]
     point = xi + (xj - xi) * snap.radius[c.i[keep], None] / (snap.radius[c.i[keep]] + snap.radius[c.j[keep]])[:, None]
     segments = np.concatenate([np.stack([xi, point], 1), np.stack([xj, point], 1)])
-    widths = np.tile(2.5 * fn / fn.mean(), 2) if fn.size else []
+    widths = np.tile(0.7 * fn / fn.mean(), 2) if fn.size else []
     ax.add_collection(LineCollection(segments, linewidths=widths, colors="C3"))
     ax.set_xlim(snap.box_lo[0], snap.box_hi[0])
     ax.set_ylim(snap.x[:, 1].min() - snap.radius.max(), snap.x[:, 1].max() + snap.radius.max())
@@ -197,8 +204,7 @@ def fig06_network(run_paths, out_path):
         snap = runfile.read_snapshots(path)[-1]
         _draw_network(ax, snap)
         ax.set_title(f"nominal $I$ = {_nominal(path):g}", fontsize=7)
-    fig.suptitle("S2 contact networks (seed 004 fig. 6): rattlers light grey, walls yellow, red ∝ $f_n$",
-                 fontsize=7)
+    _title(fig, "S2 contact networks (seed 004 fig. 6): rattlers light grey, walls yellow, red ∝ $f_n$")
     save(fig, out_path)
 
 
@@ -223,7 +229,7 @@ def fig07_connectivity(table_path, out_path):
     _log_i(ax)
     ax.set_ylabel("coordination")
     ax.legend(fontsize=5.5)
-    fig.suptitle("S2 connectivity (seed 004 fig. 7)", fontsize=8)
+    _title(fig, "S2 connectivity (seed 004 fig. 7)")
     save(fig, out_path)
 
 
@@ -259,7 +265,7 @@ def fig09_polar(run_paths, steady_from, out_path):
     for ax in axes[0]:
         ax.legend(fontsize=5, loc="lower left", bbox_to_anchor=(-0.15, -0.3))
         ax.tick_params(labelsize=6)
-    fig.suptitle("S2 contact and force anisotropy (seed 004 fig. 9, eq. 12)", fontsize=8)
+    _title(fig, "S2 contact and force anisotropy (seed 004 fig. 9, eq. 12)")
     save(fig, out_path)
 
 
@@ -282,7 +288,7 @@ def fig10_mu_anisotropy(table_path, out_path):
     ax.set_xlabel(r"$\frac{1}{2}(a_c|\sin 2\theta_c| + a_n|\sin 2\theta_n|)$")
     ax.set_ylabel(r"$\mu$")
     ax.legend(fontsize=6)
-    fig.suptitle("S2 friction from the anisotropies (seed 004 fig. 10, eq. 15)", fontsize=8)
+    _title(fig, "S2 friction from the anisotropies (seed 004 fig. 10, eq. 15)")
     save(fig, out_path)
 
 
@@ -306,7 +312,7 @@ def fig11_anisotropy(table_path, out_path):
     _log_i(ax)
     ax.set_ylabel("direction (deg)")
     ax.legend(fontsize=6)
-    fig.suptitle("S2 anisotropies (seed 004 fig. 11, eq. 12)", fontsize=8)
+    _title(fig, "S2 anisotropies (seed 004 fig. 11, eq. 12)")
     save(fig, out_path)
 
 
@@ -354,7 +360,7 @@ def cost_accuracy(table_path, perf_paths, out_path):
     ax.set_xlabel("total CPU time (s), lowest $I$ annotated")
     ax.set_ylabel("error of the extrapolation")
     ax.legend(fontsize=6)
-    fig.suptitle("S2 cost and accuracy", fontsize=8)
+    _title(fig, "S2 cost and accuracy")
     save(fig, out_path)
 
 
@@ -371,11 +377,11 @@ def stability(probe_paths, reference, out_path):
             probes.append(json.load(fh))
     keys = {"kappa": r"$\kappa = k_n/\sigma_{yy}$", "n_c": r"$dt/t_c = 1/n_c$", "restitution": "restitution $e$"}
     ref = next((p for p in probes if p["status"] == "ok" and all(p[k] == reference[k] for k in keys)), None)
-    fig, axes = new_figure(2, 3, width=2.5, height=2.2, sharey="row")
+    fig, axes = new_figure(3, 3, width=2.5, height=2.0, sharey="row")
     for col, (key, label) in enumerate(keys.items()):
         group = sorted((p for p in probes if all(p[k] == reference[k] for k in keys if k != key)), key=lambda p: p[key])
         x_of = (lambda p: 1.0 / p["n_c"]) if key == "n_c" else (lambda p: p[key])
-        for row, (name, ylabel) in enumerate((("mu", r"$\mu$ (top wall)"), ("nu", r"$\nu$"))):
+        for row, (name, ylabel) in enumerate((("mu", r"$\mu$ (top wall)"), ("nu", r"$\nu$"), ("z_star", "$z^*$"))):
             ax = axes[row, col]
             ok = [p for p in group if p["status"] == "ok"]
             ax.errorbar([x_of(p) for p in ok], [p[name] for p in ok], yerr=[p[name + "_err"] for p in ok], fmt="o-",
@@ -383,19 +389,19 @@ def stability(probe_paths, reference, out_path):
             if ref is not None:
                 ax.axhspan(ref[name] - 2 * ref[name + "_err"], ref[name] + 2 * ref[name + "_err"], color="C0",
                            alpha=0.15, lw=0)
-            for p in group:
-                if p["status"] != "ok":
-                    ax.axvline(x_of(p), color="C3", lw=0.8, ls="--")
-                    ax.plot([x_of(p)], [0.5], "x", color="C3", ms=7, transform=ax.get_xaxis_transform(),
-                            label="refused" if row == 0 else None)
-            ax.set_xscale("log")
-            if row == 1:
+            refused = [x_of(p) for p in group if p["status"] != "ok"]
+            for x in refused:
+                ax.axvline(x, color="C3", lw=0.8, ls="--")
+            if refused:
+                ax.plot(refused, [0.5] * len(refused), "x", color="C3", ms=7, transform=ax.get_xaxis_transform(),
+                        label="refused")
+            ax.set_xscale("linear" if key == "n_c" else "log")
+            if row == 2:
                 ax.set_xlabel(label)
             if col == 0:
                 ax.set_ylabel(ylabel)
             if row == 0 and any(p["status"] != "ok" for p in group):
                 ax.legend(fontsize=6)
     i_probe = probes[0]["inertial_number"] if probes else float("nan")
-    fig.suptitle(f"S2 stability probes at nominal I = {i_probe:g}: one parameter varied, shaded = reference ± 2σ",
-                 fontsize=8)
+    _title(fig, f"S2 stability probes at nominal I = {i_probe:g}: one parameter varied, shaded = reference ± 2σ")
     save(fig, out_path)
