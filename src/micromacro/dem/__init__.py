@@ -28,7 +28,9 @@ benchmarks).
 
 Beyond the agreed API: ``Particles.create(..., v=, omega=)``; ``ContactModel(damping="rate",
 gamma_n=, gamma_t=, m_ref=)`` (LAMMPS's per-effective-mass damping, used by the benchmark);
-``Simulation(..., rebuild_rule="affine"|"absolute")``; ``Simulation.set_wall_velocity``,
+``Simulation(..., rebuild_rule="affine"|"absolute")``; ``Simulation.parallel`` (None = automatic
+choice between numba's threads and the calling thread, timed on the run; same bytes either
+way); ``Simulation.set_wall_velocity``,
 ``set_servo_force``, ``n_builds``, ``le_offset``; extra keys of ``measure()``
 (``kinetic_energy_fluct``, ``elastic_energy``, ``n_flat_contacts``, ``stress_contact``,
 ``stress_kinetic``, ``flat_wall_force``); ``micromacro.dem.simulation.STATE_VERSION``.
