@@ -49,7 +49,7 @@ def test_cadence_of_series_and_snapshots():
 def test_resume_from_checkpoint_gives_identical_artifact(tmp_path):
     record = provenance({"case": "gas"})
     reference = drive(small_gas(), 1200, 50, 200, sample)
-    write_run(tmp_path / "reference.h5", record, reference.snapshots[0], reference)
+    write_run(tmp_path / "reference.h5", record, reference.snapshots[0], reference.series, reference.snapshots)
 
     ckpt = tmp_path / "run.ckpt.h5"
     clock = iter(range(10**6))  # every chunk is 'a long time later': checkpoint after each chunk
@@ -59,7 +59,7 @@ def test_resume_from_checkpoint_gives_identical_artifact(tmp_path):
     assert ckpt.exists()
     resumed = drive(small_gas(), 1200, 50, 200, sample, checkpoint=ckpt, key="k")
     assert resumed.resumed_at == 650
-    write_run(tmp_path / "resumed.h5", record, resumed.snapshots[0], resumed)
+    write_run(tmp_path / "resumed.h5", record, resumed.snapshots[0], resumed.series, resumed.snapshots)
     clear_checkpoint(ckpt)
     assert not ckpt.exists()
     assert (tmp_path / "resumed.h5").read_bytes() == (tmp_path / "reference.h5").read_bytes()

@@ -19,8 +19,9 @@ import numpy as np
 
 from .io import runfile
 from .io.atomic import atomic_h5, atomic_path, create_dataset, write_json
-from .io.provenance import attach, provenance
+from .io.provenance import attach, config_hash, provenance
 from .progress import Progress, get_logger
+from .runner import clear_checkpoint, drive, write_run
 
 
 RULES = {}
@@ -111,33 +112,24 @@ def plane_shear_packing(inputs, outputs, params, wildcards, log=None, threads=1)
     _perf(outputs["perf"], "plane_shear_packing", time.perf_counter() - start, stats["steps"], snap.n, threads)
 
 
-def _plane_shear_shear(scene, cfg, packing, paper_velocity, logger):
-    """The shear run loop of S1: series every ``series_every`` steps, snapshots every
-    ``snapshot_every``; returns (simulation, series, snapshots, wall s, CPU s)."""
+def _plane_shear_shear(scene, cfg, packing, paper_velocity, logger, checkpoint=None):
+    """The shear run of S1 (:func:`micromacro.runner.drive`): series every ``series_every`` steps,
+    snapshots every ``snapshot_every``; returns (simulation, series, snapshots, wall s, CPU s)."""
     from .scenes import plane_shear as ps
 
     sim = ps.shear_simulation(scene, packing, paper_velocity)
     velocity = scene.plate_velocity(paper_velocity)
     total = int(np.ceil(cfg["duration"] / sim.dt))
-    every, snap_every = cfg["series_every"], cfg["snapshot_every"]
-    if snap_every % every:
-        raise ValueError(f"plane_shear.snapshot_every ({snap_every}) must be a multiple of series_every ({every})")
     logger.info("run V_s = %g m/s (plate %.4g m/s, nominal I = %.4g): %d grains, dt = %.4g s = t_c/%g, %d steps",
                 paper_velocity, velocity, scene.inertial_number(paper_velocity), packing.n, sim.dt,
                 sim.t_c / sim.dt, total)
     progress = Progress(logger, f"plane_shear v{paper_velocity:g}", total, packing.n)
-    series, snapshots = {}, []
-    start, cpu = time.perf_counter(), time.process_time()
-    while sim.step < total:
-        if sim.step % snap_every == 0:
-            snapshots.append(sim.snapshot())
-        sim.run(min(every, total - sim.step))
-        for key, value in ps.series_sample(sim, scene, velocity).items():
-            series.setdefault(key, []).append(value)
-        progress.update(sim.step, sim.t)
-    snapshots.append(sim.snapshot())
-    progress.update(sim.step, sim.t, force=True)
-    return sim, series, snapshots, time.perf_counter() - start, time.process_time() - cpu
+    out = drive(sim, total, cfg["series_every"], cfg["snapshot_every"],
+                lambda s: ps.series_sample(s, scene, velocity), progress, checkpoint=checkpoint,
+                key=config_hash([cfg, paper_velocity]))
+    if out.resumed_at:
+        logger.info("resumed from the checkpoint at step %d", out.resumed_at)
+    return out.sim, out.series, out.snapshots, out.wall, out.cpu
 
 
 @rule
@@ -150,17 +142,14 @@ def plane_shear_run(inputs, outputs, params, wildcards, log=None, threads=1):
     scene = ps.PlaneShear.from_config(cfg)
     paper_velocity = float(wildcards["velocity"])
     (packing,) = runfile.read_snapshots(inputs["packing"])
-    sim, series, snapshots, wall, cpu = _plane_shear_shear(scene, cfg, packing, paper_velocity, logger)
+    checkpoint = outputs["run"] + ".ckpt.h5"
+    sim, series, snapshots, wall, cpu = _plane_shear_shear(scene, cfg, packing, paper_velocity, logger, checkpoint)
     velocity = scene.plate_velocity(paper_velocity)
-    with atomic_h5(outputs["run"]) as h5:
-        attach(h5, provenance(params, paper_velocity=paper_velocity, plate_velocity=velocity,
-                              inertial_number=scene.inertial_number(paper_velocity), dt=sim.dt, t_c=sim.t_c,
-                              steps=sim.step, particle_steps=sim.step * packing.n))
-        runfile.write_box(h5, packing.box_lo, packing.box_hi, packing.periodic)
-        runfile.write_particles(h5, packing)
-        runfile.write_series(h5, series)
-        for k, snap in enumerate(snapshots):
-            runfile.write_snapshot(h5, k, snap)
+    record = provenance(params, paper_velocity=paper_velocity, plate_velocity=velocity,
+                        inertial_number=scene.inertial_number(paper_velocity), dt=sim.dt, t_c=sim.t_c,
+                        steps=sim.step, particle_steps=sim.step * packing.n)
+    write_run(outputs["run"], record, packing, series, snapshots)
+    clear_checkpoint(checkpoint)
     _perf(outputs["perf"], f"plane_shear_run v{paper_velocity:g}", wall, sim.step, packing.n, threads, cpu=cpu)
 
 
@@ -355,14 +344,14 @@ def inertial_shear_packing(inputs, outputs, params, wildcards, log=None, threads
     _perf(outputs["perf"], "inertial_shear_packing", time.perf_counter() - start, stats["steps"], snap.n, threads)
 
 
-def _s2_shear(scene, packing, inertial_number, strain, cfg, logger, label, model=None):
-    """Run one S2 shear simulation; returns (sim, series, snapshots, wall time).
+def _s2_shear(scene, packing, inertial_number, strain, cfg, logger, label, model=None, checkpoint=None):
+    """Run one S2 shear simulation (:func:`micromacro.runner.drive`); returns (sim, series, snapshots, wall time).
 
     ``cfg`` gives ``min_time``, ``samples`` and ``snapshots`` (per run); the
     snapshot cadence is a whole number of series intervals.
     """
-    from .scenes import inertial_shear as s2
     from .packing import wall_gap
+    from .scenes import inertial_shear as s2
 
     sim = s2.shear_simulation(scene, packing, inertial_number, model)
     total = int(np.ceil(s2.run_length(scene, inertial_number, strain, cfg["min_time"]) / sim.dt))
@@ -370,20 +359,12 @@ def _s2_shear(scene, packing, inertial_number, strain, cfg, logger, label, model
     snap_every = every * max(1, total // (cfg["snapshots"] * every))
     logger.info("%s: I = %g, %d particles, dt = %.4g s = t_c/%g, %d steps (series every %d, snapshots every %d)",
                 label, inertial_number, sim.n, sim.dt, sim.t_c / sim.dt, total, every, snap_every)
-    progress = Progress(logger, label, total, sim.n)
     gap0 = wall_gap(packing)
-    series, snapshots = {}, []
-    start = time.perf_counter()
-    while sim.step < total:
-        if sim.step % snap_every == 0:
-            snapshots.append(sim.snapshot())
-        sim.run(min(every, total - sim.step))
-        for key, value in s2.series_sample(sim, gap0).items():
-            series.setdefault(key, []).append(value)
-        progress.update(sim.step, sim.t)
-    snapshots.append(sim.snapshot())
-    progress.update(sim.step, sim.t, force=True)
-    return sim, series, snapshots, time.perf_counter() - start
+    out = drive(sim, total, every, snap_every, lambda s: s2.series_sample(s, gap0), Progress(logger, label, total, sim.n),
+                checkpoint=checkpoint, key=config_hash([cfg, inertial_number, strain, label]))
+    if out.resumed_at:
+        logger.info("resumed from the checkpoint at step %d", out.resumed_at)
+    return out.sim, out.series, out.snapshots, out.wall
 
 
 @rule
@@ -394,16 +375,13 @@ def inertial_shear_run(inputs, outputs, params, wildcards, log=None, threads=1):
     scene = _s2_scene(params)
     inertial = float(wildcards["inertial"])
     (packing,) = runfile.read_snapshots(inputs["packing"])
+    checkpoint = outputs["run"] + ".ckpt.h5"
     sim, series, snapshots, wall = _s2_shear(scene, packing, inertial, cfg["strain"], cfg, logger,
-                                             f"inertial_shear I{wildcards['inertial']}")
-    with atomic_h5(outputs["run"]) as h5:
-        attach(h5, provenance(params, inertial_number=inertial, shear_rate=scene.shear_rate(inertial), dt=sim.dt,
-                              t_c=sim.t_c, steps=sim.step, particle_steps=sim.step * sim.n))
-        runfile.write_box(h5, packing.box_lo, packing.box_hi, packing.periodic)
-        runfile.write_particles(h5, packing)
-        runfile.write_series(h5, series)
-        for k, snap in enumerate(snapshots):
-            runfile.write_snapshot(h5, k, snap)
+                                             f"inertial_shear I{wildcards['inertial']}", checkpoint=checkpoint)
+    record = provenance(params, inertial_number=inertial, shear_rate=scene.shear_rate(inertial), dt=sim.dt,
+                        t_c=sim.t_c, steps=sim.step, particle_steps=sim.step * sim.n)
+    write_run(outputs["run"], record, packing, series, snapshots)
+    clear_checkpoint(checkpoint)
     _perf(outputs["perf"], f"inertial_shear_run I{inertial:g}", wall, sim.step, sim.n, threads)
 
 

@@ -17,7 +17,6 @@ from pathlib import Path
 
 import h5py
 
-from .dem import Simulation
 from .io import runfile
 from .io.atomic import atomic_h5, create_dataset
 from .io.provenance import attach
@@ -25,12 +24,14 @@ from .io.provenance import attach
 
 @dataclass
 class RunOutput:
-    """What a run produced: ``series`` (name -> list), ``snapshots`` (list of Snapshot), ``wall`` (s)."""
+    """What a run produced: ``series`` (name -> list), ``snapshots`` (list of Snapshot), ``wall`` and
+    ``cpu`` time of this process (s), and the step it resumed from (0 for a fresh run)."""
 
-    sim: Simulation
+    sim: object  # micromacro.dem.Simulation
     series: dict
     snapshots: list
     wall: float
+    cpu: float
     resumed_at: int = 0
 
 
@@ -52,6 +53,8 @@ def _save_checkpoint(path, key, sim, series, snapshots):
 
 def _load_checkpoint(path, key):
     """(sim, series, snapshots) from a checkpoint of the same ``key``, else None."""
+    from .dem import Simulation  # late: this module is imported by rules that never simulate
+
     path = Path(path)
     if not path.exists():
         return None
@@ -100,6 +103,7 @@ def drive(sim, total_steps, series_every, snapshot_every, sample, progress=None,
         sim, series, snapshots = loaded
         resumed_at = sim.step
     start = last_save = clock()
+    cpu = time.process_time()
     while sim.step < total_steps:
         if sim.step % snapshot_every == 0 and len(snapshots) <= sim.step // snapshot_every:
             snapshots.append(sim.snapshot())
@@ -114,17 +118,17 @@ def drive(sim, total_steps, series_every, snapshot_every, sample, progress=None,
     snapshots.append(sim.snapshot())
     if progress is not None:
         progress.update(sim.step, sim.t, force=True)
-    return RunOutput(sim, series, snapshots, clock() - start, resumed_at)
+    return RunOutput(sim, series, snapshots, clock() - start, time.process_time() - cpu, resumed_at)
 
 
-def write_run(path, record, packing, out):
-    """The run artifact: provenance ``record``, box and particles of ``packing``, series and snapshots of ``out``."""
+def write_run(path, record, packing, series, snapshots):
+    """The run artifact: provenance ``record``, box and particles of ``packing``, ``series`` and ``snapshots``."""
     with atomic_h5(path) as h5:
         attach(h5, record)
         runfile.write_box(h5, packing.box_lo, packing.box_hi, packing.periodic)
         runfile.write_particles(h5, packing)
-        runfile.write_series(h5, out.series)
-        for k, snap in enumerate(out.snapshots):
+        runfile.write_series(h5, series)
+        for k, snap in enumerate(snapshots):
             runfile.write_snapshot(h5, k, snap)
 
 
