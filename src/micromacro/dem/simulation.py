@@ -28,7 +28,7 @@ from micromacro.io.snapshot import Contacts, Snapshot
 PARALLEL_MIN = 2000
 #: Automatic thread choice: re-time the serial and threaded paths every this many chunks.
 AUTO_RETUNE = 50
-AUTO_MIN_STEPS = 20
+AUTO_MIN_STEPS = 20  # steps timed on each path (a chunk shorter than that keeps the last choice)
 #: Version of the :meth:`Simulation.get_state` layout (checked by :meth:`Simulation.from_state`).
 STATE_VERSION = 2
 _PS_FIELDS = PState._fields
@@ -208,15 +208,17 @@ class Simulation:
             par = self._parallel()
             if par is None and k < AUTO_MIN_STEPS:
                 par = bool(self._auto_par)
-            if par is None:  # let the machine decide: time both paths on this chunk
-                k1 = k // 2
+            if par is None:  # let the machine decide: time both paths on a few steps of this chunk
+                k1 = min(k // 2, AUTO_MIN_STEPS)
                 t0 = time.perf_counter()
                 self._advance(k1, True)
                 t1 = time.perf_counter()
-                self._advance(k - k1, False)
+                self._advance(k1, False)
                 t2 = time.perf_counter()
-                self._auto_par = (t1 - t0) / k1 < (t2 - t1) / (k - k1)
+                self._auto_par = (t1 - t0) < (t2 - t1)
                 self._auto_left = AUTO_RETUNE
+                if k > 2 * k1:
+                    self._advance(k - 2 * k1, self._auto_par)
             else:
                 self._advance(k, par)
                 self._auto_left -= 1
@@ -245,8 +247,8 @@ class Simulation:
         """Use numba's threads for the next chunk? True / False, or None: time both on this chunk.
 
         Forced by :attr:`parallel`; otherwise serial below ``PARALLEL_MIN`` grains or with one
-        thread, and for larger systems whichever path was faster when last timed (re-timed every
-        ``AUTO_RETUNE`` chunks of at least ``AUTO_MIN_STEPS`` steps): starting a parallel region
+        thread, and for larger systems whichever path was faster when last timed on
+        ``AUTO_MIN_STEPS`` steps each (re-timed every ``AUTO_RETUNE`` chunks): starting a parallel region
         twice a step costs microseconds on an idle machine but milliseconds when the cores are
         shared with other jobs. Both paths give the same bytes, so the choice never changes a
         result.
