@@ -270,7 +270,8 @@ def fig09_polar(run_paths, steady_from, out_path):
 
 
 def fig10_mu_anisotropy(table_path, out_path):
-    """μ and its harmonic estimate ½(a_c|sin 2θ_c| + a_n|sin 2θ_n|) (eq. 15) against I, and against each other (fig. 10)."""
+    """μ and its harmonic estimate ½(a_c|sin 2θ_c| + a_n|sin 2θ_n|) (eq. 15) against I and against each other
+    (fig. 10)."""
     table = pd.read_csv(table_path)
     fig, axes = new_figure(1, 2, width=3.4, height=2.9)
     ax = axes[0, 0]

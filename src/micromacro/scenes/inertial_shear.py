@@ -42,13 +42,16 @@ random close packing fraction ν_RCP of the size distribution
 (:func:`measure_rcp`), against which ν₀ is compared.
 
 Scaling of the default study against the paper (kept: the size law, μ = 0,
-e ≈ 0, the rigid limit, the wall design, I; changed: N, L, H, the I range,
-the strains): the paper shears 15 000 grains in a cell 200 d wide, I from
-6·10⁻⁶ to 0.2 over strains 4–50 (about 10¹² particle-steps in a soft DEM).
-The default study shears ≈ 500 grains (L = 20 d, H ≈ 20 d) at I from
-2.5·10⁻³ to 0.2 over a strain of 4 (at least 100 τ, τ = d sqrt(ρ/σ_yy)),
-about 10¹⁰ particle-steps; μ₀ and ν₀ are the extrapolations of the fits of
-eqs. 10–11 over that range. docs/s2.md tabulates the measured costs.
+e ≈ 0, κ = 10⁴, the wall design, σ_yy, I as the control; changed: N, L, H, the
+I range, the strains). The paper shears 15 000 grains in a cell 200 d wide
+(H ≈ 70 d), I from 6.2·10⁻⁶ to 0.2 over strains 4–50, about 10¹² particle-steps
+in a soft DEM (``config/paper.yaml``). The default study shears 473 grains
+(349 free, 124 in the walls; L ≈ 20 d, H ≈ 20 d) at nominal I from 10⁻³ to
+0.2 (bulk I 1.6·10⁻³ … 0.22) over a strain of 4 and at least 100 τ
+(τ = d sqrt(ρ/σ_yy)), 4.6·10⁹ particle-steps for the sweep and ≈ 7·10⁹ with the
+probes, the RCP samples (3 × 400 grains) and the packing; S2's whole part of
+``snakemake --cores 2`` took 7 min on this 2-core machine (docs/s2.md). μ₀ and ν₀
+are extrapolations of eqs. 10–11 fitted over that range.
 """
 from dataclasses import dataclass
 
@@ -369,9 +372,10 @@ def make_packing(scene, rng, opts, progress=lambda record: None):
                     periodic=np.array([True, False]))
     snap = packing.cell_simulation(snap, scene.density, scene.contact_model(), (0.0, 0.0), n_c=scene.n_c,
                                    skin=scene.skin, max_overlap=scene.max_overlap).snapshot()  # with its contacts
-    stats = {"n_grains": int(np.sum(group < 0)), "n_wall": [int(np.sum(group == k)) for k in (packing.BOTTOM, packing.TOP)],
-             "height_d": packing.wall_gap(snap) / scene.d, "width_d": float(length[0] / scene.d), "nu": records[-1]["nu"],
-             "p": records[-1]["p"], "steps": records[-1]["steps"]}
+    stats = {"n_grains": int(np.sum(group < 0)),
+             "n_wall": [int(np.sum(group == k)) for k in (packing.BOTTOM, packing.TOP)],
+             "height_d": packing.wall_gap(snap) / scene.d, "width_d": float(length[0] / scene.d),
+             "nu": records[-1]["nu"], "p": records[-1]["p"], "steps": records[-1]["steps"]}
     return snap, stats
 
 
