@@ -6,6 +6,7 @@ probe records, fields and runs) and draws; none simulates. The paper's numbers
 """
 import json
 
+import matplotlib.ticker
 import numpy as np
 import pandas as pd
 
@@ -323,8 +324,9 @@ def cost_accuracy(table_path, perf_paths, out_path):
     CPU time = wall time × threads from each run's ``.perf.json`` (measured,
     so this figure is the one artifact that differs between two builds).
     Points are added from the largest I down; each cumulative set is refitted
-    with eqs. 10–11 (at least three points). Error bars: standard errors of
-    the fits; markers: the distance to seed 004's μ₀ = 0.100 and ν₀ = 0.8425.
+    with eqs. 10–11 (at least three points); drawn on log axes: the fits'
+    standard errors (open markers) and the distances to seed 004's
+    μ₀ = 0.100 and ν₀ = 0.8425 (filled); dashed: the bounds 0.01 and 0.005.
     """
     table = pd.read_csv(table_path).sort_values("I_nominal", ascending=False)
     cpu = {}
@@ -348,16 +350,18 @@ def cost_accuracy(table_path, perf_paths, out_path):
                      nu.stderr["nu0"]))
     if rows:
         r = np.array(rows, dtype=float)
-        ax.errorbar(r[:, 0], np.abs(r[:, 2] - PAPER_MU["mu0"]), yerr=r[:, 3], fmt="o-", color="C3", capsize=2,
-                    label=r"$|\mu_0 - 0.100|$")
-        ax.errorbar(r[:, 0], np.abs(r[:, 4] - PAPER_NU["nu0"]), yerr=r[:, 5], fmt="s-", color="C0", capsize=2,
-                    label=r"$|\nu_0 - 0.8425|$")
+        ax.plot(r[:, 0], np.abs(r[:, 2] - PAPER_MU["mu0"]), "o-", color="C3", label=r"$|\mu_0 - 0.100|$")
+        ax.plot(r[:, 0], r[:, 3], "o:", color="C3", mfc="none", label=r"std. error of $\mu_0$")
+        ax.plot(r[:, 0], np.abs(r[:, 4] - PAPER_NU["nu0"]), "s-", color="C0", label=r"$|\nu_0 - 0.8425|$")
+        ax.plot(r[:, 0], r[:, 5], "s:", color="C0", mfc="none", label=r"std. error of $\nu_0$")
         for t, i_min in zip(r[:, 0], r[:, 1]):
             ax.annotate(f"{i_min:.2g}", (t, 0), textcoords="offset points", xytext=(0, 2), fontsize=5, ha="center",
                         xycoords=("data", "axes fraction"))
-    ax.axhline(0.01, color="C3", lw=0.6, ls=":")
-    ax.axhline(0.005, color="C0", lw=0.6, ls=":")
+    ax.axhline(0.01, color="C3", lw=0.6, ls="--")
+    ax.axhline(0.005, color="C0", lw=0.6, ls="--")
     ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_xlabel("total CPU time (s), lowest $I$ annotated")
     ax.set_ylabel("error of the extrapolation")
     ax.legend(fontsize=6)

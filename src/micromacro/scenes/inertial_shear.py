@@ -18,15 +18,15 @@ Model choices, and why:
   integrated at all (``rotation=False``). Masses per unit thickness ρπr².
 - Rigid grains (the paper's contact dynamics) by a soft linear spring in its
   rigid limit, k_n = κ σ_yy with κ = 10⁴ (overlaps ~ 10⁻⁴ d). The stability
-  study (``inertial_shear_probe``) shows μ, ν and z* at κ = 10², 10³, 10⁴ and
-  10⁵ at a fixed I: the results no longer change beyond their errors from
-  κ = 10⁴ on.
+  probes (``inertial_shear_probe``) at one I chart μ, ν and z* at κ = 10², 10³,
+  10⁴ and 10⁵: μ and ν no longer change beyond their errors from κ = 10⁴ on;
+  z* at finite I still does (it counts collisions of duration t_c ∝ κ^(−1/2)),
+  see docs/s2.md.
 - Restitution e → 0 (the paper's e = 0) realised by the linear dashpot of
   restitution e = 0.05: damping ratio β = −ln e / sqrt(π² + ln² e) = 0.69 of
   critical, the same for every pair (a critical dashpot, β = 1, has no finite
-  contact duration in the linear model and sticks grains together for
-  longer than t_c). The probes at e = 0.01 and e = 0.2 show the results do
-  not depend on it.
+  contact duration in the linear model and cannot be reached through e). The
+  probes at e = 0.01 and e = 0.2 leave μ and ν unchanged within errors.
 - Time step dt = t_c/n_c with t_c the damped collision time of the lightest
   pair; n_c = 25 (no rotation, no tangential spring: the normal oscillation is
   the only fast mode). The probes chart results against dt/t_c, marking runs
