@@ -45,20 +45,33 @@ def _cache_dir():
     return base / "micromacro" / "bench"
 
 
-def sheared_state(name, strain=2.0, seed=0, fresh=False, log=print):
-    """A Simulation of scene ``name`` after ``strain`` units of steady shear (cached on disk)."""
+def sheared_state(name, strain=2.0, seed=0, fresh=False, log=print, rebuild_rule="absolute"):
+    """A Simulation of scene ``name`` after ``strain`` units of steady shear (cached on disk).
+
+    ``rebuild_rule`` of the returned simulation: ``"absolute"`` (default) is LAMMPS's
+    neighbour-list cadence (rebuild when a grain moved half the skin), which the comparison
+    with LAMMPS must share; ``"affine"`` is the engine's own (displacements about the streaming
+    profile, fewer rebuilds, same physics).
+    """
+    from micromacro.dem import Simulation
+    from micromacro.dem.simulation import STATE_VERSION
+
+    path = _cache_dir() / f"{name}-strain{strain:g}-seed{seed}-v{STATE_VERSION}.npz"
+    if not path.exists() or fresh:
+        _prepare(name, strain, seed, path, log)
+    with np.load(path, allow_pickle=False) as z:
+        state = {k: (z[k] if z[k].ndim else z[k].item()) for k in z.files}
+    state["rebuild_rule"] = rebuild_rule
+    return Simulation.from_state(state)
+
+
+def _prepare(name, strain, seed, path, log):
+    """Shear a random packing of scene ``name`` for ``strain`` units and save its state at ``path``."""
     from micromacro.dem import Box, Particles, Simulation
     from micromacro.dem.prepare import random_packing
 
     dim, n, phi = SCENES[name]
     dt, _ = reference_dt(dim)
-    from micromacro.dem.simulation import STATE_VERSION
-
-    path = _cache_dir() / f"{name}-strain{strain:g}-seed{seed}-v{STATE_VERSION}.npz"
-    if path.exists() and not fresh:
-        with np.load(path, allow_pickle=False) as z:
-            state = {k: (z[k] if z[k].ndim else z[k].item()) for k in z.files}
-        return Simulation.from_state(state)
     t0 = time.perf_counter()
     x, r, L = random_packing(n, dim, phi, seed=seed)
     v = np.zeros_like(x)
@@ -72,7 +85,6 @@ def sheared_state(name, strain=2.0, seed=0, fresh=False, log=print):
     tmp = path.with_name(path.name + f".tmp{os.getpid()}.npz")
     np.savez(tmp, **sim.get_state())
     os.replace(tmp, path)
-    return sim
 
 
 def state_check(sim):
@@ -83,9 +95,9 @@ def state_check(sim):
     return p, -0.5 * (s[0, 1] + s[1, 0]) / p, 2.0 * m["n_contacts"] / sim.n
 
 
-def time_scene(name, steps, strain=2.0, fresh=False, log=print):
+def time_scene(name, steps, strain=2.0, fresh=False, log=print, rebuild_rule="absolute"):
     """Run ``steps`` timed steps of scene ``name``; returns a dict of figures."""
-    sim = sheared_state(name, strain, fresh=fresh, log=log)
+    sim = sheared_state(name, strain, fresh=fresh, log=log, rebuild_rule=rebuild_rule)
     sim.run(10)  # loads / compiles the kernels outside the timing
     state_check(sim)
     checks = []
@@ -110,6 +122,8 @@ def main(argv=None):
     ap.add_argument("--steps", type=int, default=None, help="timed steps (default 20000, quick 2000)")
     ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated subset of " + ",".join(SCENES))
     ap.add_argument("--fresh", action="store_true", help="re-prepare the sheared states instead of using the cache")
+    ap.add_argument("--rebuild", choices=("absolute", "affine"), default="absolute",
+                    help="neighbour-list rebuild rule: absolute = LAMMPS's cadence (default), affine = the engine's own")
     a = ap.parse_args(argv)
     import numba
 
@@ -119,10 +133,11 @@ def main(argv=None):
     for s in names:
         if s not in SCENES:
             ap.error(f"unknown scene {s}")
-    print(f"# micromacro bench: {numba.get_num_threads()} thread(s), {steps} timed steps after {strain:g} strain units")
+    print(f"# micromacro bench: {numba.get_num_threads()} thread(s), {steps} timed steps after {strain:g} strain units, "
+          f"{a.rebuild} rebuild rule")
     results = {}
     for name in names:
-        r = time_scene(name, steps, strain, a.fresh)
+        r = time_scene(name, steps, strain, a.fresh, rebuild_rule=a.rebuild)
         results[name] = r
         print(f"{name}: N={r['n']} steps={r['steps']} wall={r['wall']:.2f}s particle-steps/s={r['rate']:.4g} "
               f"p={r['p']:.2f} mu={r['mu']:.3f} Z={r['Z']:.2f} builds={r['builds']} cpu={r['cpu']:.2f}s", flush=True)

@@ -46,11 +46,6 @@ import hashlib as _hashlib
 import os as _os
 from pathlib import Path as _Path
 
-# GNU OpenMP's default lets idle workers spin; on cores shared with other jobs that made every
-# parallel region cost ~0.6 ms instead of ~3 us (measured): sleep instead, unless the user chose.
-# (Effective only if no OpenMP region ran in this process before; better set by micromacro itself.)
-_os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
-
 import numba as _numba
 
 
