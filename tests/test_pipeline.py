@@ -118,6 +118,13 @@ def test_one_target_plans_only_what_it_needs(tmp_path):
     assert "plane_shear_fields" not in out and "s1_fig13_mu_I" not in out
 
 
+def test_one_figure_plans_only_its_own_chain(tmp_path):
+    out = snakemake(tmp_path, "-n", "--cores", "2", "results/figures/s1_fig13_mu_I.png", configfile="config.yaml").stdout
+    rules = {line.split()[1].rstrip(":") for line in out.splitlines() if line.startswith("rule ")}
+    assert rules == {"plane_shear_packing", "plane_shear_run", "plane_shear_fields", "plane_shear_rheology",
+                     "s1_fig13_mu_I"}
+
+
 def test_bad_config_stops_with_the_key(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("plane_shear:\n  contact:\n    kappa: -5\n")
