@@ -81,7 +81,8 @@ def test_compare_with_paper_covers_the_reference_numbers():
                            "a_c": [0.34, 0.4, 0.47], "a_n": [0.23, 0.26, 0.3], "a_t": [0.06, 0.07, 0.09]})
     for key in ("a_c", "a_n", "a_t", "I", "mu_e"):
         steady[key + "_err"] = 0.0
-    fits = {name: {"params": {k: {"value": v, "stderr": None} for k, v in zip(("mu_s", "mu_2", "I0"), p)}}
+    fits = {name: {"params": {k: {"value": v, "stderr": None} for k, v in zip(("mu_s", "mu_2", "I0"), p)},
+                   "reliable": True, "why": []}
             for name, p in ps.PAPER_TABLE2.items()}
     rows = pd.DataFrame(ps.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
     assert list(rows.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok"]
@@ -94,6 +95,12 @@ def test_compare_with_paper_covers_the_reference_numbers():
     scaled = rows.set_index("quantity").loc["t_T x (96 d/H)^2 (s)", "measured"]
     assert scaled == pytest.approx(0.4 * 16)
     assert (rows["quantity"].str.startswith("table 2")).sum() == 9
+    # the same numbers from an unreliable fit fail, and the row says why
+    fits["mu_e"] = dict(fits["mu_e"], reliable=False, why=["5 points for 3 free parameters"])
+    rows = pd.DataFrame(ps.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
+    table2 = rows[rows["quantity"].str.startswith("table 2 mu_e")]
+    assert len(table2) == 3 and not table2["ok"].any()
+    assert table2["quantity"].str.contains("fit unreliable: 5 points").all()
 
 
 def test_variant_config_applies_overrides_only():

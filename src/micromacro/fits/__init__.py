@@ -7,6 +7,6 @@ names), :mod:`~micromacro.fits.report` (the runner: :func:`fit`, :func:`fit_join
 and the JSON :class:`FitReport`). :mod:`~micromacro.fits.cli` is ``micromacro fit``.
 """
 from micromacro.fits.models import LAWS, Law, LawModel, get_law
-from micromacro.fits.report import Dataset, FitReport, fit, fit_joint
+from micromacro.fits.report import Dataset, FitReport, fit, fit_joint, unreliable_note
 
-__all__ = ["LAWS", "Law", "LawModel", "get_law", "Dataset", "FitReport", "fit", "fit_joint"]
+__all__ = ["LAWS", "Law", "LawModel", "get_law", "Dataset", "FitReport", "fit", "fit_joint", "unreliable_note"]

@@ -365,3 +365,8 @@ class FitReport:
         lines.append("  reliable: yes" if self.reliable else "  reliable: NO")
         lines += [f"    - {reason}" for reason in self.why]
         return "\n".join(lines)
+
+
+def unreliable_note(report):
+    """Suffix for a table row from a fit report dict: empty when reliable, else ``" [fit unreliable: <why>]"``."""
+    return "" if report["reliable"] else " [fit unreliable: " + "; ".join(report["why"]) + "]"

@@ -59,6 +59,7 @@ import numpy as np
 
 from .. import packing
 from ..dem import Box, ContactModel, Particles, Simulation
+from ..fits.report import unreliable_note
 from ..io.snapshot import Snapshot
 
 
@@ -619,11 +620,6 @@ def _fit_value(report, name):
     return p["value"], p["stderr"] if p["stderr"] is not None else np.nan
 
 
-def _unreliable(report):
-    """Suffix naming why a fit is unreliable (empty for a reliable one)."""
-    return "" if report["reliable"] else " [fit unreliable: " + "; ".join(report["why"]) + "]"
-
-
 def compare_with_paper(table, fits, rcp, probes, reference):
     """Rows ``quantity, paper, measured, uncertainty, bound, ok`` for every number seed 004 reports for disks.
 
@@ -652,17 +648,17 @@ def compare_with_paper(table, fits, rcp, probes, reference):
     harmonic = np.abs(t["mu"] - t["mu_harmonic"]) / t["mu"]
     worst = harmonic.idxmax()
     rows = [
-        ("mu0 (eq. 10 fit)" + _unreliable(fits["mu"]), 0.100, mu0, mu0_e, 0.01),
-        ("alpha (eq. 10 fit)" + _unreliable(fits["mu"]), 0.52, alpha, alpha_e, 0.1),
-        ("a (eq. 10 fit)" + _unreliable(fits["mu"]), 0.54, a, a_e, 0.15),
-        ("sin phi*_0 (eq. 10 law fitted to sin phi*)" + _unreliable(fits["sin_phi_star"]), 0.099, sp0, sp0_e, 0.01),
-        ("nu0 (eq. 11 fit)" + _unreliable(fits["nu"]), 0.8425, nu0, nu0_e, 0.005),
-        ("b (eq. 11 fit)" + _unreliable(fits["nu"]), 0.19, b, b_e, 0.05),
-        ("beta (eq. 11 fit)" + _unreliable(fits["nu"]), 0.71, beta, beta_e, 0.15),
+        ("mu0 (eq. 10 fit)" + unreliable_note(fits["mu"]), 0.100, mu0, mu0_e, 0.01),
+        ("alpha (eq. 10 fit)" + unreliable_note(fits["mu"]), 0.52, alpha, alpha_e, 0.1),
+        ("a (eq. 10 fit)" + unreliable_note(fits["mu"]), 0.54, a, a_e, 0.15),
+        ("sin phi*_0 (eq. 10 law fitted to sin phi*)" + unreliable_note(fits["sin_phi_star"]), 0.099, sp0, sp0_e, 0.01),
+        ("nu0 (eq. 11 fit)" + unreliable_note(fits["nu"]), 0.8425, nu0, nu0_e, 0.005),
+        ("b (eq. 11 fit)" + unreliable_note(fits["nu"]), 0.19, b, b_e, 0.05),
+        ("beta (eq. 11 fit)" + unreliable_note(fits["nu"]), 0.71, beta, beta_e, 0.15),
         ("nu_RCP (isotropic frictionless compression at sigma_yy)", 0.8425, rcp["nu_p"], rcp_e, 0.005),
         ("nu0 - nu_RCP (no dilatancy)", 0.0, nu0 - rcp["nu_p"], np.hypot(nu0_e, rcp_e), 0.005),
         (f"z* at the lowest I = {low['I']:.3g} (isostatic)", 4.0, low["z_star"], low["z_star_err"], 0.1),
-        ("z*_0 (eq. 11 form fitted to z*/4, times 4)" + _unreliable(fits["z_star"]), 4.0, 4 * z0, 4 * z0_e, 0.1),
+        ("z*_0 (eq. 11 form fitted to z*/4, times 4)" + unreliable_note(fits["z_star"]), 4.0, 4 * z0, 4 * z0_e, 0.1),
         (f"Delta at I = {high['I']:.3g} (paper: I = 0.19)", 0.095, high["delta"], high["delta_err"], 0.03),
         (f"phi = atan mu at I = {high['I']:.3g} (deg; paper: I = 0.19)", 17.1, np.degrees(np.arctan(high["mu"])),
          np.degrees(high["mu_err"] / (1 + high["mu"] ** 2)), 1.5),

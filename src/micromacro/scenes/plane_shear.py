@@ -45,6 +45,7 @@ import numpy as np
 
 from .. import packing
 from ..dem import ContactModel
+from ..fits.report import unreliable_note
 from ..packing import BOTTOM, TOP
 PAPER_HEIGHT = 96.0  # H/d of seed 002's cell, the reference of the velocity scaling
 
@@ -547,11 +548,15 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
         rows.append(_row(f"mu_e at I = {r['I']:.4f} (V_s = {r['V_s']:g}) vs table-2 curve", mu_law(r["I"], PAPER_TABLE2["mu_e"]),
                          r["mu_e"], r.get("mu_e_err", np.nan), bound=0.1, relative=True))
     for name, paper in PAPER_TABLE2.items():
-        params = fits[name]["params"]
+        report = fits[name]
+        params = report["params"]
         for key, value in zip(("mu_s", "mu_2", "I0"), paper):
             label = {"mu_s": "mu_s", "mu_2": "mu_g", "I0": "I_0"}[key]
-            rows.append(_row(f"table 2 {name} {label} (indicative 10 %)", value, params[key]["value"],
-                             params[key].get("stderr") or np.nan, bound=0.1, relative=True))
+            row = _row(f"table 2 {name} {label} (indicative 10 %)" + unreliable_note(report), value,
+                       params[key]["value"], params[key].get("stderr") or np.nan, bound=0.1, relative=True)
+            if not report["reliable"]:
+                row["ok"] = False  # a number from an unreliable fit is not a reproduction, whatever its error bar
+            rows.append(row)
     return rows
 
 
