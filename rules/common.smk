@@ -27,6 +27,19 @@ if IS["enabled"]:
     FIGURES += [f"results/figures/{name}.png" for name in S2_FIGURES]
     TABLES += ["results/tables/s2_vs_paper.csv", "results/tables/s2_table1_angles.csv"]
 
+# S2 (seed 004): every figure reads the steady table, fits, runs or probes of the inertial-shear study.
+S2_TABLE = "results/fits/inertial_shear/steady.csv"
+S2_FITS = "results/fits/inertial_shear/fits.json"
+S2_RUNS = expand("results/runs/inertial_shear/I{inertial}.h5", inertial=IS_INERTIAL)
+S2_CATEGORY = "S2 inertial shear of frictionless disks (seed 004)"
+
+
+def s2_figure(name):
+    """The png (with its caption, for the report) and pdf outputs of S2 figure ``name``."""
+    return dict(figure=report(f"results/figures/{name}.png", caption=f"captions/{name}.rst", category=S2_CATEGORY),
+                pdf=f"results/figures/{name}.pdf")
+
+
 wildcard_constraints:
     velocity=r"[0-9.]+",
     inertial=r"[0-9.e+-]+",

@@ -22,19 +22,6 @@ rule s1_fig13_mu_I:
         "scripts/rule.py"
 
 
-# S2 (seed 004): every figure reads the steady table, fits, runs or probes of the inertial-shear study.
-S2_TABLE = "results/fits/inertial_shear/steady.csv"
-S2_FITS = "results/fits/inertial_shear/fits.json"
-S2_RUNS = expand("results/runs/inertial_shear/I{inertial}.h5", inertial=IS_INERTIAL)
-S2_CATEGORY = "S2 inertial shear of frictionless disks (seed 004)"
-
-
-def s2_figure(name):
-    """The png (with its caption, for the report) and pdf outputs of S2 figure ``name``."""
-    return dict(figure=report(f"results/figures/{name}.png", caption=f"captions/{name}.rst", category=S2_CATEGORY),
-                pdf=f"results/figures/{name}.pdf")
-
-
 rule s2_fig02_velocity:
     input:
         fields=expand("results/fields/inertial_shear/I{inertial}.h5", inertial=IS_INERTIAL),

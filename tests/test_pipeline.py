@@ -125,6 +125,12 @@ def test_one_figure_plans_only_its_own_chain(tmp_path):
                      "s1_fig13_mu_I"}
 
 
+def test_lint_reports_only_the_kept_conda_advice(tmp_path):
+    out = snakemake(tmp_path, "--lint", configfile="config.yaml", check=False)
+    lints = {line.strip() for line in (out.stdout + out.stderr).splitlines() if line.strip().startswith("* ")}
+    assert lints == {"* Specify a conda environment or container for each rule.:"}  # kept: see README, Linting
+
+
 def test_bad_config_stops_with_the_key(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("plane_shear:\n  contact:\n    kappa: -5\n")
