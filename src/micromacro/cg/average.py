@@ -10,7 +10,8 @@ gradients, strain and shear rates are recomputed from the averaged velocity (the
 cell averages its regression gradient). Standard errors come from ``B``
 contiguous blocks: each field is evaluated on every block's average and
 ``SE = std_B(ddof=1) / sqrt(B)``, which accounts for correlation between
-snapshots closer in time than a block.
+snapshots closer in time than a block. :func:`block_stats` does the same for any
+per-snapshot samples (scalars or arrays) and a derived quantity of their mean.
 """
 import numpy as np
 
@@ -85,3 +86,15 @@ def time_average(fields_list, n_blocks=None):
         out.errors = {name: np.std([p.data[name] for p in parts], axis=0, ddof=1) / np.sqrt(blocks)
                       for name in out.data}
     return out
+
+
+def block_stats(samples, derive, n_blocks):
+    """``derive`` of the mean of per-snapshot ``samples`` [k, ...] and its standard error from the spread of
+    ``derive`` over ``n_blocks`` contiguous block means (correlated samples; NaN for fewer than 2 blocks)."""
+    samples = np.asarray(samples, dtype=float)
+    value = derive(samples.mean(axis=0))
+    n_blocks = min(n_blocks, len(samples))
+    if n_blocks < 2:
+        return value, np.full(np.shape(value), np.nan)
+    blocks = np.array([derive(b.mean(axis=0)) for b in np.array_split(samples, n_blocks)])
+    return value, blocks.std(ddof=1, axis=0) / np.sqrt(n_blocks)

@@ -59,6 +59,7 @@ import numpy as np
 
 from .. import packing
 from ..dem import Box, ContactModel, Particles, Simulation
+from ..cg.average import block_stats
 from ..fits.report import unreliable_note
 from ..io.snapshot import Snapshot
 
@@ -491,18 +492,6 @@ def bulk_only(snapshot, band):
     return Snapshot(**{**snapshot.__dict__, "group": group})
 
 
-def _block_stats(samples, derive, n_blocks):
-    """``derive`` of the mean of per-snapshot ``samples`` [k, ...] and its standard error from the spread of
-    ``derive`` over ``n_blocks`` contiguous block means (correlated samples; NaN for fewer than 2 blocks)."""
-    samples = np.asarray(samples, dtype=float)
-    value = derive(samples.mean(axis=0))
-    n_blocks = min(n_blocks, len(samples))
-    if n_blocks < 2:
-        return value, np.full(np.shape(value), np.nan)
-    blocks = np.array([derive(b.mean(axis=0)) for b in np.array_split(samples, n_blocks)])
-    return value, blocks.std(ddof=1, axis=0) / np.sqrt(n_blocks)
-
-
 def steady_state(snapshots, profile, scene, n_blocks):
     """Steady-state rheology and microstructure of one run (seed 004 §3–4).
 
@@ -511,7 +500,7 @@ def steady_state(snapshots, profile, scene, n_blocks):
     centre, contact segments by their fraction inside, kinetic stress of the
     fluctuations about the time-averaged ``profile`` velocity, eq. 2 and its
     footnote); means over the window, standard errors from ``n_blocks``
-    contiguous blocks (:func:`_block_stats`).
+    contiguous blocks (:func:`block_stats`).
 
     Parameters
     ----------
@@ -556,12 +545,12 @@ def steady_state(snapshots, profile, scene, n_blocks):
                          theta1_mohr_coulomb(mu), c[4]])
 
     names = ("gamma_dot", "I", "sigma_yy", "mu", "sin_phi_star", "delta", "theta_1", "theta_1_eq7", "theta_1_mc", "nu")
-    value, err = _block_stats(cells, rheology, n_blocks)
+    value, err = block_stats(cells, rheology, n_blocks)
     row = {}
     for k, name in enumerate(names):
         row[name], row[name + "_err"] = float(value[k]), float(err[k])
     keys = list(micro[0])
-    value, err = _block_stats([[m[k] for k in keys] for m in micro], lambda v: v, n_blocks)
+    value, err = block_stats([[m[k] for k in keys] for m in micro], lambda v: v, n_blocks)
     for k, name in enumerate(keys):
         row[name], row[name + "_err"] = float(value[k]), float(err[k])
     blocks = [anisotropies(b) for b in np.array_split(np.array(bulk, dtype=object), min(n_blocks, len(bulk)))]
@@ -577,15 +566,15 @@ def probe_summary(series, snapshots, steady_from, n_blocks):
     ``mu`` = ⟨σ_xy⟩/⟨σ_yy⟩ at the top wall over the steady window
     (t ≥ ``steady_from`` · t_end); ``nu``: solid fraction between the walls
     (:func:`micromacro.packing.solid_fraction`) and ``z_star`` (:func:`microstructure`)
-    of the window's snapshots; standard errors from ``n_blocks`` blocks (:func:`_block_stats`).
+    of the window's snapshots; standard errors from ``n_blocks`` blocks (:func:`block_stats`).
     """
     t = np.asarray(series["t"])
     window = t >= steady_from * t[-1]
     stress = np.column_stack([np.asarray(series["sigma_xy"])[window], np.asarray(series["sigma_yy"])[window]])
-    mu, mu_err = _block_stats(stress, lambda m: m[0] / m[1], n_blocks)
+    mu, mu_err = block_stats(stress, lambda m: m[0] / m[1], n_blocks)
     snaps = [s for s in snapshots if s.t >= steady_from * t[-1]]
     state = [[packing.solid_fraction(s), microstructure(s)["z_star"]] for s in snaps]
-    (nu, z), (nu_err, z_err) = _block_stats(state, lambda v: v, n_blocks)
+    (nu, z), (nu_err, z_err) = block_stats(state, lambda v: v, n_blocks)
     return {"mu": float(mu), "mu_err": float(mu_err), "nu": float(nu), "nu_err": float(nu_err), "z_star": float(z),
             "z_star_err": float(z_err)}
 

@@ -45,6 +45,7 @@ import numpy as np
 
 from .. import packing
 from ..dem import ContactModel
+from ..cg.average import block_stats
 from ..fits.report import unreliable_note
 from ..packing import BOTTOM, TOP
 PAPER_HEIGHT = 96.0  # H/d of seed 002's cell, the reference of the velocity scaling
@@ -267,11 +268,7 @@ def steady_rheology(fields, bulk, snapshots, series, t_from, scene):
 
 def _block_error(values, n_blocks=5):
     """Standard error of the mean of a correlated series from ``n_blocks`` contiguous block means."""
-    n_blocks = min(n_blocks, len(values))
-    if n_blocks < 2:
-        return np.nan
-    means = np.array([b.mean() for b in np.array_split(values, n_blocks)])
-    return means.std(ddof=1) / np.sqrt(n_blocks)
+    return float(block_stats(values, lambda mean: mean, n_blocks)[1])
 
 
 # --------------------------------------------------------------------- transient (seed 002 §3–5)
