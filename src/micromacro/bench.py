@@ -5,7 +5,8 @@ fraction 0.82, steady shear at gamma_dot = 0.1; R3: 3D, N = 8 000 spheres at vol
 0.62, same shear. Reduced units: d = 1, rho = 1, k_n = 1e4, k_t = 0.5 k_n, mu_c = 0.4, e = 0.1,
 diameters uniform in [0.8, 1.2], dt = t_c / 50 of two mean (d = 1) grains, skin 0.2 d. The
 damping is LAMMPS's ``gran/hooke/history`` one (a rate per effective mass, ``damping="rate"``,
-set from e for the mean pair) so that ``benchmarks/`` compares the same physics. Timing starts
+set from e for the mean pair, seen by the dashpots at the half-step velocity,
+``dashpot_velocity="half"``) so that ``benchmarks/`` compares the same physics. Timing starts
 after two strain units of shear (the sheared state is cached under
 ``~/.cache/micromacro/bench`` unless ``--fresh``) and covers the next 20 000 steps.
 
@@ -37,7 +38,8 @@ def reference_dt(dim):
 def model(dim):
     from micromacro.dem import ContactModel
 
-    return ContactModel(KN, kt_ratio=KT_RATIO, restitution=E, mu=MU, damping="rate", m_ref=reference_dt(dim)[1])
+    return ContactModel(KN, kt_ratio=KT_RATIO, restitution=E, mu=MU, damping="rate", m_ref=reference_dt(dim)[1],
+                        dashpot_velocity="half")
 
 
 def _cache_dir():

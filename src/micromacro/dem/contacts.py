@@ -60,6 +60,10 @@ REGISTRY = {
 }
 
 
+#: Velocities the dashpots may see (:mod:`micromacro.dem.integrate`).
+DASHPOT_VELOCITIES = ("predicted", "half")
+
+
 def beta_of_restitution(e):
     """Damping ratio ``beta = -ln e / sqrt(pi^2 + ln^2 e)`` of the linear spring–dashpot (0 for e = 1)."""
     if not 0.0 < e <= 1.0:
@@ -117,6 +121,10 @@ class ContactModel:
         Coulomb friction coefficient mu_c (particle–particle and particle–wall).
     normal, damping, tangential, rolling, cohesion : str
         Sub-model keywords.
+    dashpot_velocity : {"predicted", "half"}
+        Velocity the dashpots see at t + dt: the predicted full-step one (default, second order:
+        e within 0.5 % at dt = t_c/50) or LAMMPS's half-step one (first order: e = 0.1 comes out
+        8 % low at t_c/50); see :mod:`micromacro.dem.integrate`.
     gamma_n, gamma_t : float, optional
         Damping rates (1/time) for ``damping="rate"``; if omitted they are set from
         ``restitution`` for ``m_ref`` (``gamma_n = 2 beta sqrt(k_n/m_ref)``,
@@ -137,12 +145,15 @@ class ContactModel:
     gamma_n: float = None
     gamma_t: float = None
     m_ref: float = None
+    dashpot_velocity: str = "predicted"
 
     def __post_init__(self):
         for slot in REGISTRY:
             key = getattr(self, slot)
             if key not in REGISTRY[slot]:
                 raise ValueError(f"unknown {slot} model {key!r}; choose from {sorted(REGISTRY[slot])}")
+        if self.dashpot_velocity not in DASHPOT_VELOCITIES:
+            raise ValueError(f"unknown dashpot_velocity {self.dashpot_velocity!r}; choose from {DASHPOT_VELOCITIES}")
         if not self.kn > 0:
             raise ValueError("kn must be positive")
         beta_of_restitution(self.restitution)

@@ -66,11 +66,16 @@ def _finish(par_, ps, fl, ws, box, mdl, bufs, dt, record, advance, off):
 
 @jit()
 def forces_and_kick(ps, box, nl, ws, fl, mdl, bufs, t, dt, hdt, record, par_=False):
-    """Forces at time t and the second half kick (``hdt = 0``: forces only, nothing moves).
+    """Forces at a full step t, from the state's (x, v), and the second half kick (``hdt = 0``:
+    forces only, nothing moves). The dashpots see ``v`` itself (the predicted velocities ``vd``,
+    ``omd``, when present, are set to it: at a full step v is known).
 
     Returns the largest excess overlap ``delta - max_overlap * (mean diameter)`` of the step
     (> 0: the guard must stop the run).
     """
+    if ps.vd.shape[0] > 0:
+        ps.vd[:, :] = ps.v
+        ps.omd[:, :] = ps.om
     off = offset_at(box, t)
     _forces(par_, ps, nl, box, mdl, bufs, pair_offset(box, nl, t), dt, record)
     _finish(par_, ps, fl, ws, box, mdl, bufs, 2.0 * hdt, record, False, off)

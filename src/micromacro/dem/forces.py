@@ -26,14 +26,15 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
     ovmax = -np.inf
+    vel, spin = (ps.vd, ps.omd) if ps.vd.shape[0] > 0 else (ps.v, ps.om)  # the dashpots' velocities
     for i_ in range(nl.chunk[c], nl.chunk[c + 1]):
         i = np.uint64(i_)
         xi = ps.x[i, 0]
         yi = ps.x[i, 1]
         ri = ps.radius[i]
-        vxi = ps.v[i, 0]
-        vyi = ps.v[i, 1]
-        wi = ri * ps.om[i, 0] if rot else 0.0
+        vxi = vel[i, 0]
+        vyi = vel[i, 1]
+        wi = ri * spin[i, 0] if rot else 0.0
         ci = ps.cinvm[i]
         fxi = 0.0
         fyi = 0.0
@@ -59,9 +60,9 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
             nx = dx * inv
             ny = dy * inv
             delta = rs - r
-            dvx = ps.v[j, 0] - vxi + ky * U
-            dvy = ps.v[j, 1] - vyi
-            wsum = wi + rj * ps.om[j, 0] if rot else 0.0
+            dvx = vel[j, 0] - vxi + ky * U
+            dvy = vel[j, 1] - vyi
+            wsum = wi + rj * spin[j, 0] if rot else 0.0
             sm = ci + ps.cinvm[j]
             if sm > 0.0:
                 meff = 1.0 / sm
@@ -102,19 +103,20 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
     ovmax = -np.inf
+    vel, spin = (ps.vd, ps.omd) if ps.vd.shape[0] > 0 else (ps.v, ps.om)  # the dashpots' velocities
     for i_ in range(nl.chunk[c], nl.chunk[c + 1]):
         i = np.uint64(i_)
         xi = ps.x[i, 0]
         yi = ps.x[i, 1]
         zi = ps.x[i, 2]
         ri = ps.radius[i]
-        vxi = ps.v[i, 0]
-        vyi = ps.v[i, 1]
-        vzi = ps.v[i, 2]
+        vxi = vel[i, 0]
+        vyi = vel[i, 1]
+        vzi = vel[i, 2]
         if rot:
-            wxi = ri * ps.om[i, 0]
-            wyi = ri * ps.om[i, 1]
-            wzi = ri * ps.om[i, 2]
+            wxi = ri * spin[i, 0]
+            wyi = ri * spin[i, 1]
+            wzi = ri * spin[i, 2]
         else:
             wxi = 0.0
             wyi = 0.0
@@ -152,13 +154,13 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
             ny = dy * inv
             nz = dz * inv
             delta = rs - r
-            dvx = ps.v[j, 0] - vxi + ky * U
-            dvy = ps.v[j, 1] - vyi
-            dvz = ps.v[j, 2] - vzi
+            dvx = vel[j, 0] - vxi + ky * U
+            dvy = vel[j, 1] - vyi
+            dvz = vel[j, 2] - vzi
             if rot:
-                wx = wxi + rj * ps.om[j, 0]
-                wy = wyi + rj * ps.om[j, 1]
-                wz = wzi + rj * ps.om[j, 2]
+                wx = wxi + rj * spin[j, 0]
+                wy = wyi + rj * spin[j, 1]
+                wz = wzi + rj * spin[j, 2]
             else:
                 wx = 0.0
                 wy = 0.0

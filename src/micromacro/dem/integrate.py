@@ -6,8 +6,16 @@ kick ``v += dt/2 (F/m + g)``, ``w += dt/2 T/I``; drift ``x += dt v`` (free grain
 their wall's velocity and move with it); accumulate the displacement since the last neighbour
 build. Positions are *not* wrapped here: they are wrapped (with the Lees–Edwards remap) only at a
 neighbour build, so that each listed pair keeps a fixed image code between builds (as LAMMPS does
-with its ghost atoms); between builds a grain is at most half a skin outside the box. Velocity-dependent forces (damping) are evaluated
-with the half-step velocities, as in LAMMPS.
+with its ghost atoms); between builds a grain is at most half a skin outside the box.
+
+Velocity-dependent forces (the dashpots) act at time t + dt, when only the half-step velocity
+v(t + dt/2) is known. LAMMPS uses it as it is, which lags by dt/2 and over-damps: the
+restitution of a head-on collision with e = 0.1 comes out 8 % low at dt = t_c/50 (averaged
+over the contact's start within a step; -4 % at t_c/100: first order in dt). By default the
+drift also writes the predicted velocity ``vd = v(t + dt/2) + dt/2 a(t) = v(t) + dt a(t)``
+(and ``omd`` likewise) for the dashpots, the modified velocity Verlet of Groot & Warren,
+J. Chem. Phys. 107, 4423 (1997) with lambda = 1/2, whose error is second order: e within 0.5 %
+at t_c/50. ``ps.vd`` with no rows selects LAMMPS's half-step scheme (``ContactModel(dashpot_velocity="half")``).
 
 :func:`first_half` (kick + drift) starts a chunk; after each pair loop :func:`finish_step` merges
 the per-chunk force buffers in chunk order, adds the flat-wall contacts, stores ``F`` and ``T``,
@@ -49,7 +57,8 @@ def _drift_range(ps, grav, dt, w, lim2, i0, i1):
     aff = w[13] != 0.0
     rate = w[11]
     ymid = w[12]
-    x, v, f, disp, om, tq = ps.x, ps.v, ps.f, ps.disp, ps.om, ps.tq
+    x, v, f, disp, om, tq, vd, omd = ps.x, ps.v, ps.f, ps.disp, ps.om, ps.tq, ps.vd, ps.omd
+    pred = vd.shape[0] > 0
     g0 = grav[0]
     g1 = grav[1]
     g2 = grav[2] if dim == 3 else 0.0
@@ -80,12 +89,21 @@ def _drift_range(ps, grav, dt, w, lim2, i0, i1):
             disp[i, 2] = d2
         else:
             x2 = 0.0
+            vz = 0.0
+        ii = 0.0
         if dr > 0:
             ii = ps.invI[i]
             om[i, 0] += hdt * tq[i, 0] * ii
             if dr == 3:
                 om[i, 1] += hdt * tq[i, 1] * ii
                 om[i, 2] += hdt * tq[i, 2] * ii
+        if pred:
+            vd[i, 0] = vx + hdt * (f[i, 0] * im + g0)
+            vd[i, 1] = vy + hdt * (f[i, 1] * im + g1)
+            if dim == 3:
+                vd[i, 2] = vz + hdt * (f[i, 2] * im + g2)
+            for d in range(dr):
+                omd[i, d] = om[i, d] + hdt * tq[i, d] * ii
         if not (s <= lim2):
             bad = FLAG_BLOWUP
         x[i, 0] = x0
@@ -145,13 +163,18 @@ def move_glued(ps, ws, box, dt, off, flags, dmax):
         g = ps.group[i]
         q = 0.0
         for d in range(dim):
-            vd = ws.vel[g, d]
-            ps.v[i, d] = vd
-            ps.x[i, d] += dt * vd
-            ps.disp[i, d] += dt * vd
+            u = ws.vel[g, d]
+            ps.v[i, d] = u
+            ps.x[i, d] += dt * u
+            ps.disp[i, d] += dt * u
             q += ps.disp[i, d] * ps.disp[i, d]
         for d in range(dr):
             ps.om[i, d] = 0.0
+        if ps.vd.shape[0] > 0:
+            for d in range(dim):
+                ps.vd[i, d] = ws.vel[g, d]
+            for d in range(dr):
+                ps.omd[i, d] = 0.0
         x2 = ps.x[i, 2] if dim == 3 else 0.0
         if flags[0] == 0 and outside(ps.x[i, 0], ps.x[i, 1], x2, w, dim):
             flags[0] = FLAG_OUTSIDE
@@ -221,6 +244,7 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
     ids, pr = as_tuples(model, par)
     ovm = -np.inf
     f, tq, v, om = ps.f, ps.tq, ps.v, ps.om
+    vc, wc = (ps.vd, ps.omd) if ps.vd.shape[0] > 0 else (ps.v, ps.om)  # the dashpots' velocities
     for k in range(nw):
         for d in range(dim):
             ws.part[c, k, d] = 0.0
@@ -279,8 +303,8 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
             h1 = fl.hist[k, i, 1] if hd == 3 else 0.0
             h2 = fl.hist[k, i, 2] if hd == 3 else 0.0
             a0, a1, a2, b0, b1, b2, h0, h1, h2 = flat_wall_force(
-                a, fl.side[k], h, r, ps.mass[i], v[i, 0], v[i, 1], v[i, 2] if dim == 3 else 0.0,
-                om[i, 0] if rot else 0.0, om[i, 1] if dr == 3 else 0.0, om[i, 2] if dr == 3 else 0.0,
+                a, fl.side[k], h, r, ps.mass[i], vc[i, 0], vc[i, 1], vc[i, 2] if dim == 3 else 0.0,
+                wc[i, 0] if rot else 0.0, wc[i, 1] if dr == 3 else 0.0, wc[i, 2] if dr == 3 else 0.0,
                 h0, h1, h2, ids, pr, dt, dim)
             if hd > 0:
                 fl.hist[k, i, 0] = h0

@@ -220,6 +220,10 @@ def sort_and_extract(ps, nl, fl, box, t):
     if ps.om.shape[1] > 0:
         _permute_rows(ps.om, nl.perm, nl.fs)
         _permute_rows(ps.tq, nl.perm, nl.fs)
+    if ps.vd.shape[0] > 0:
+        _permute_rows(ps.vd, nl.perm, nl.fs)
+        if ps.om.shape[1] > 0:
+            _permute_rows(ps.omd, nl.perm, nl.fs)
     _permute_vec(ps.radius, nl.perm, nl.fs)
     _permute_vec(ps.mass, nl.perm, nl.fs)
     _permute_vec(ps.invm, nl.perm, nl.fs)

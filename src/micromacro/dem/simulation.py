@@ -30,7 +30,7 @@ PARALLEL_MIN = 2000
 AUTO_RETUNE = 50
 AUTO_MIN_STEPS = 20  # steps timed on each path (a chunk shorter than that keeps the last choice)
 #: Version of the :meth:`Simulation.get_state` layout (checked by :meth:`Simulation.from_state`).
-STATE_VERSION = 2
+STATE_VERSION = 3
 _PS_FIELDS = PState._fields
 _NL_SAVED = ("start", "chunk", "info", "finfo")
 
@@ -141,7 +141,9 @@ class Simulation:
         invI = np.where(p.inertia > 0, 1.0 / np.where(p.inertia > 0, p.inertia, 1.0), 0.0)
         self._ps = PState(x, p.v.copy(), p.omega.copy(), np.zeros((n, dim)), np.zeros((n, dr)), np.zeros((n, dim)),
                           p.radius.copy(), p.mass.copy(), 1.0 / p.mass, invI, np.where(glued, 0.0, 1.0 / p.mass),
-                          p.group.astype(np.int32).copy(), np.arange(n, dtype=np.int64))
+                          p.group.astype(np.int32).copy(), np.arange(n, dtype=np.int64),
+                          *((p.v.copy(), p.omega.copy()) if model.dashpot_velocity == "predicted"
+                            else (np.zeros((0, dim)), np.zeros((0, dr)))))
         self._ws = wall_arrays(self.walls, dim, p.mass, p.group)
         self._fl = flat_arrays(self.flat_walls, dim, n, hd)
         g = np.zeros(dim) if gravity is None else np.asarray(gravity, dtype=np.float64).reshape(dim).copy()
@@ -459,7 +461,8 @@ class Simulation:
         mk = {k[6:]: s[k] for k in s if k.startswith("model_")}
         mk = {k: (None if isinstance(v, float) and np.isnan(v) else (v.item() if isinstance(v, np.generic) else v))
               for k, v in mk.items()}
-        mk = {k: (_text(v) if k in ("normal", "damping", "tangential", "rolling", "cohesion") else v) for k, v in mk.items()}
+        mk = {k: (_text(v) if k in ("normal", "damping", "tangential", "rolling", "cohesion", "dashpot_velocity") else v)
+              for k, v in mk.items()}
         model = ContactModel(**mk)
         walls = [RigidWall(int(w[0]), tuple(s["ws_vel"][k]), None if w[1] < 0 else int(w[1]), float(w[2]),
                            None if np.isnan(w[3]) else float(w[3]), float(w[4])) for k, w in enumerate(s["walls"])]

@@ -25,8 +25,10 @@ import numpy as np
 #: mass, invm, invI, cinvm`` [n] (``cinvm`` is the inverse mass *used in contacts*: 0 for glued
 #: grains, which belong to a rigid body heavier than any grain); ``group`` [n] int32; ``order``
 #: [n] int64 the external index of each internal slot; ``disp`` the displacement since the last
-#: neighbour build.
-PState = namedtuple("PState", "x v om f tq disp radius mass invm invI cinvm group order")
+#: neighbour build; ``vd`` [n, dim], ``omd`` [n, dr] the velocities the dashpots see (the
+#: predicted full-step ones, :mod:`micromacro.dem.integrate`), or [0, dim], [0, dr] when the
+#: dashpots use the half-step ``v``, ``om`` as LAMMPS does.
+PState = namedtuple("PState", "x v om f tq disp radius mass invm invI cinvm group order vd omd")
 
 #: Box in kernel form: ``lo``, ``L`` float64[3] (third entry 1 in 2D); ``periodic`` int64[3];
 #: ``geo`` float64[6] = (le_rate, L_y * le_rate (speed of the image above), skin, max_overlap,
