@@ -1,4 +1,4 @@
-"""Scene S2 (seed 004): size law, random placement, RCP protocol, stress geometry, comparison logic, probes."""
+"""Scene S2 (seed 004): RCP protocol, stress geometry, comparison logic, probes."""
 import json
 
 import numpy as np
@@ -19,34 +19,6 @@ def _tiny_config():
                    strain=0.2, min_time=2, samples=10, snapshots=2,
                    probe=dict(section["probe"], inertial_number=0.1, strain=0.1))
     return cfg
-
-
-def test_area_fraction_law_matches_the_papers_moments():
-    law = s2.AreaFractionLaw.from_mean(1e-3, 2.0)
-    assert law.hi == pytest.approx(2 * law.lo)
-    assert law.hi == pytest.approx(1e-3 / np.log(2))  # D_max = 2 D_min = d/ln 2 (seed 004 §2.2)
-    d = law.draw(np.random.default_rng(0), 400_000)
-    assert law.lo <= d.min() and d.max() <= law.hi
-    assert d.mean() == pytest.approx(1e-3, rel=2e-3)
-    assert np.mean(d**2) == pytest.approx(law.mean_square_diameter(), rel=3e-3)
-    # equal total area per diameter class: the area-weighted histogram of D is flat
-    area, _ = np.histogram(d, bins=10, range=(law.lo, law.hi), weights=d**2)
-    assert area.std() / area.mean() < 0.03
-    with pytest.raises(ValueError, match="size_ratio"):
-        s2.AreaFractionLaw.from_mean(1e-3, 1.0)
-
-
-def test_random_placement_has_no_overlap_under_the_minimum_image():
-    rng = np.random.default_rng(2)
-    radius = s2.AreaFractionLaw.from_mean(1.0).draw(rng, 150) / 2
-    length = np.array([20.0, 15.0])
-    x = s2.random_placement(radius, length, rng)
-    sep = x[:, None] - x[None]
-    sep -= length * np.round(sep / length)
-    gap = np.hypot(sep[..., 0], sep[..., 1]) - (radius[:, None] + radius[None])
-    assert gap[np.triu_indices(len(x), 1)].min() >= 0
-    with pytest.raises(RuntimeError, match="no room"):
-        s2.random_placement(radius, length / 3, rng, max_tries=50)
 
 
 def test_rcp_from_records_on_a_linear_branch():

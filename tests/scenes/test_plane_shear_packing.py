@@ -15,15 +15,56 @@ def _min_gap(x, diameters, group, width):
     return dist[np.triu_indices(len(x), 1)][~same_wall[np.triu_indices(len(x), 1)]].min()
 
 
-@pytest.mark.parametrize("law", [packing.SizeLaw.polydisperse(1e-3, 0.2), packing.SizeLaw.uniform_area(1e-3)])
+@pytest.mark.parametrize("law", [packing.SizeLaw.polydisperse(1e-3, 0.2), packing.SizeLaw.equal_area(1e-3, 2.0)])
 def test_size_law_moments_match_samples(law):
-    d = law.draw(np.random.default_rng(1), 200_000)
+    d = law.draw(np.random.default_rng(1), 400_000)
     assert law.lo <= d.min() and d.max() <= law.hi
     assert np.mean(d) == pytest.approx(law.mean_diameter(), rel=2e-3)
-    assert np.mean(np.pi * d**2 / 4) == pytest.approx(law.mean_area(), rel=2e-3)
-    if law.kind == "area":  # areas uniform: flat histogram of D^2
-        counts, _ = np.histogram(d**2, bins=10, range=(law.lo**2, law.hi**2))
+    assert np.mean(d**2) == pytest.approx(law.mean_square_diameter(), rel=3e-3)
+    assert np.mean(np.pi * d**2 / 4) == pytest.approx(law.mean_area(), rel=3e-3)
+    if law.kind == "equal_area":  # equal total area per diameter class: the area-weighted histogram is flat
+        assert law.hi == pytest.approx(2 * law.lo)
+        assert law.hi == pytest.approx(1e-3 / np.log(2))  # D_max = 2 D_min = d/ln 2 (seed 004 §2.2)
+        assert d.mean() == pytest.approx(1e-3, rel=2e-3)
+        area, _ = np.histogram(d, bins=10, range=(law.lo, law.hi), weights=d**2)
+        assert area.std() / area.mean() < 0.03
+    else:
+        counts, _ = np.histogram(d, bins=10, range=(law.lo, law.hi))
         assert counts.std() / counts.mean() < 0.03
+
+
+@pytest.mark.parametrize("periodic_y", [True, False])
+def test_random_placement_has_no_overlap(periodic_y):
+    """Periodic box: no overlap under the minimum image; a band: every disk inside it too."""
+    rng = np.random.default_rng(2)
+    radius = packing.SizeLaw.equal_area(1.0).draw(rng, 150) / 2
+    length = np.array([20.0, 15.0])
+    x = packing.random_placement(rng, radius, length, periodic_y=periodic_y)
+    sep = x[:, None] - x[None]
+    sep[..., 0] -= length[0] * np.round(sep[..., 0] / length[0])
+    if periodic_y:
+        sep[..., 1] -= length[1] * np.round(sep[..., 1] / length[1])
+    else:
+        assert np.all(x[:, 1] >= radius) and np.all(x[:, 1] <= length[1] - radius)
+    gap = np.hypot(sep[..., 0], sep[..., 1]) - (radius[:, None] + radius[None])
+    assert gap[np.triu_indices(len(x), 1)].min() >= 0
+    with pytest.raises(RuntimeError, match="no room"):
+        packing.random_placement(rng, radius, length / 3, periodic_y=periodic_y, max_tries=50)
+
+
+def test_random_placement_keeps_no_lattice_order():
+    """The start has no preferred bond direction: the sixfold harmonic of the near-neighbour
+    directions is at the noise level (a triangular lattice gives |<exp(6i theta)>| = 1)."""
+    rng = np.random.default_rng(4)
+    radius = packing.SizeLaw.polydisperse(1.0, 0.2).draw(rng, 600) / 2
+    length = np.array([40.0, 30.0])
+    x = packing.random_placement(rng, radius, length)
+    sep = x[:, None] - x[None]
+    sep -= length * np.round(sep / length)
+    dist = np.hypot(sep[..., 0], sep[..., 1])
+    i, j = np.nonzero(np.triu(dist < 1.5 * (radius[:, None] + radius[None]), 1))
+    theta = np.arctan2(sep[i, j, 1], sep[i, j, 0])
+    assert abs(np.mean(np.exp(6j * theta))) < 4 / np.sqrt(len(theta))
 
 
 def test_size_law_rejects_bad_input():
@@ -33,23 +74,33 @@ def test_size_law_rejects_bad_input():
         packing.SizeLaw("diameter", 2.0, 1.0)
 
 
-@pytest.mark.parametrize("wall", ["row", "layer"])
-def test_loose_cell_has_no_overlap_and_layers_in_order(wall):
+def test_loose_cell_has_no_overlap_and_layers_in_order():
     rng = np.random.default_rng(3)
-    law = packing.SizeLaw.uniform_area(1e-3) if wall == "layer" else packing.SizeLaw.polydisperse(1e-3, 0.2)
-    kind = packing.GluedLayer(law, 3e-3) if wall == "layer" else packing.BondedRow(1e-3)
+    law = packing.SizeLaw.polydisperse(1e-3, 0.2)
     width = 20e-3
-    state = packing.loose_cell(rng, law.draw(rng, 150), width, kind, kind, rotation=wall == "row")
+    state = packing.loose_cell(rng, law.draw(rng, 150), width, packing.BondedRow(1e-3), packing.BondedRow(1e-3))
     assert _min_gap(state.x, 2 * state.radius, state.group, width) > 0
     y = state.x[:, 1]
     free, bottom, top = state.group < 0, state.group == packing.BOTTOM, state.group == packing.TOP
     assert free.sum() == 150 and y[bottom].max() < y[free].min() and y[free].max() < y[top].min()
-    assert state.omega.shape == (len(y), 1 if wall == "row" else 0)
-    if wall == "layer":  # a glued layer is at least 3 d thick, of the flow's sizes
-        band = (y + state.radius)[bottom].max() - (y - state.radius)[bottom].min()
-        assert band >= 3e-3 * 0.9 and state.radius[bottom].max() * 2 <= law.hi
-    else:
-        assert np.allclose(2 * state.radius[bottom], 1e-3) and bottom.sum() == 20
+    assert state.omega.shape == (len(y), 1)
+    assert np.allclose(2 * state.radius[bottom], 1e-3) and bottom.sum() == 20
+    # the free band holds the grains at the requested solid fraction 0.5
+    band = (y[top].min() - 0.5e-3) - (y[bottom].max() + 0.5e-3)
+    assert np.sum(np.pi * state.radius[free] ** 2) / (width * band) == pytest.approx(0.5, rel=0.05)
+
+
+def test_glue_bands_makes_walls_of_the_top_and_bottom_layers():
+    rng = np.random.default_rng(6)
+    radius = packing.SizeLaw.equal_area(1e-3).draw(rng, 100) / 2
+    length = np.array([15e-3, 12e-3])
+    x = packing.random_placement(rng, radius, length)
+    state = packing.glue_bands(x, radius, length, 3e-3, 2210.0)
+    y = state.x[:, 1]
+    assert np.all(y[state.group == packing.BOTTOM] < 3e-3) and np.all(y[state.group == packing.TOP] >= 9e-3)
+    assert np.all(state.group[(y >= 3e-3) & (y < 9e-3)] == -1)
+    assert list(state.periodic) == [True, False] and state.omega.shape == (100, 0)
+    assert state.mass == pytest.approx(2210.0 * np.pi * radius**2)
 
 
 def test_bonded_row_needs_whole_diameters():
@@ -81,7 +132,7 @@ def test_compression_reaches_the_load_and_relaxes(mu):
                                rotation=mu > 0)
     model = ContactModel(kn=1e3 * pressure, kt_ratio=0.5, restitution=0.1, mu=mu,
                          tangential="coulomb_history" if mu > 0 else "none")
-    sim, stats = packing.compress(state, density, model, packing.Compression(pressure=pressure, max_time=0.3),
+    sim, stats = packing.compress(state, density, model, packing.Compression(pressure=pressure, max_time=0.6),
                                   n_c=25, skin=0.2 * d, max_overlap=0.1)
     assert stats["compressed"] and stats["settled"] and stats["relaxed"] is (True if mu > 0 else None)
     snap = sim.snapshot()

@@ -6,18 +6,18 @@ normal stress. Scenes pick the pieces; the engine (:mod:`micromacro.dem`) runs t
 
 API::
 
-    from micromacro.packing import (SizeLaw, BondedRow, GluedLayer, loose_cell, Compression,
-                                    compress, cell_simulation, servo_damping, solid_fraction,
-                                    wall_gap, at_rest, BOTTOM, TOP)
+    from micromacro.packing import (SizeLaw, BondedRow, loose_cell, glue_bands, random_placement,
+                                    Compression, compress, cell_simulation, servo_damping,
+                                    solid_fraction, wall_gap, at_rest, BOTTOM, TOP)
 
     law = SizeLaw.polydisperse(d, 0.2)           # S1: D ~ U(d(1-p), d(1+p))
-    law = SizeLaw.uniform_area(d_min, 2.0)       # S2: D^2 ~ U(d_min^2, 4 d_min^2)
+    law = SizeLaw.equal_area(d, 2.0)             # S2: equal area per class, D in [D_min, 2 D_min]
     law.draw(rng, n); law.mean_diameter(); law.mean_area()    # m, m^2 (n from phi: phi*A/mean_area)
 
+    x = random_placement(rng, radius, (Lx, Ly))  # RSA, periodic (or a band: periodic_y=False)
     wall = BondedRow(d)                          # S1: one row of touching disks of diameter d
-    wall = GluedLayer(law, 3 * d)                # S2: grains of the flow's law, 3 d thick
-
     state = loose_cell(rng, law.draw(rng, n), width, bottom=wall, top=wall, rotation=True)
+    state = glue_bands(x, radius, (Lx, Ly), 3 * d, density)  # S2: walls cut out of a dense packing
     sim, stats = compress(state, density, model, Compression(pressure=P, max_time=0.5),
                           progress=lambda sim: None, n_c=50, skin=0.2 * d, max_overlap=0.1)
     packing = sim.snapshot()                     # Snapshot, groups -1 free, BOTTOM = 0, TOP = 1
@@ -27,23 +27,26 @@ API::
     sim = cell_simulation(at_rest(packing), density, model, (V, 0.0), load=P * width,
                           damping=0.0, n_c=50, skin=0.2 * d, max_overlap=0.1)
 
-- ``loose_cell``: bottom wall, free grains, top wall, each on a jittered triangular lattice
-  (:func:`~micromacro.packing.lattice.lattice_fill`, spacing 1.02 D_max, no overlaps), x
-  periodic (width L must be a whole number of d for a ``BondedRow``), y bounded; ``rotation``
-  gives ``omega`` one column (frictional disks) or none (frictionless: no rotational DOF).
+- ``loose_cell``: bottom wall, free grains placed at random (random sequential addition,
+  :func:`~micromacro.packing.placement.random_placement`, solid fraction 0.5, no overlaps, no
+  lattice memory), top wall; x periodic (width L must be a whole number of d for a
+  ``BondedRow``), y bounded; ``rotation`` gives ``omega`` one column (frictional disks) or none
+  (frictionless: no rotational DOF).
+- ``glue_bands``: seed 004's walls, the bottom and top 3 d of a dense periodic packing glued.
 - ``compress`` (:mod:`micromacro.packing.compress`): (1) frictionless, the top wall driven
   down at 0.2 sqrt(P/ρ) until its contact force reaches P L; (2) frictionless, servo at P,
-  critically damped (``servo_damping``: 2 sqrt(k_n L/H M)), until E_kin/N < 1e-4 P ⟨D⟩²;
+  critically damped (``servo_damping``: 2 sqrt(k_n L/H M)), until E_kin/N < 1e-6 P ⟨D⟩²;
   (3) if ``model.mu > 0``, friction on, until E_kin/N < 1e-7 P ⟨D⟩². ``stats`` says which
   phases finished before ``max_time``, and the steps taken.
 - ``cell_simulation``: any state of the cell (its ``omega`` shape sets rotation on/off) as a
   :class:`micromacro.dem.Simulation` with the top wall velocity-driven or servo-loaded.
 """
-from .cell import BOTTOM, TOP, at_rest, cell_simulation, loose_cell, servo_damping, solid_fraction, wall_gap, width_of
+from .cell import (BOTTOM, TOP, at_rest, cell_simulation, glue_bands, loose_cell, servo_damping, solid_fraction,
+                   wall_gap, width_of)
 from .compress import Compression, compress
-from .lattice import lattice_fill
+from .placement import random_placement
 from .sizes import SizeLaw
-from .walls import BondedRow, GluedLayer
+from .walls import BondedRow
 
-__all__ = ["SizeLaw", "BondedRow", "GluedLayer", "lattice_fill", "loose_cell", "Compression", "compress",
+__all__ = ["SizeLaw", "BondedRow", "random_placement", "loose_cell", "glue_bands", "Compression", "compress",
            "cell_simulation", "servo_damping", "solid_fraction", "wall_gap", "width_of", "at_rest", "BOTTOM", "TOP"]

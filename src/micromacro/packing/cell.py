@@ -2,21 +2,22 @@
 
 Wall groups: grains glued to the bottom wall have ``group == BOTTOM`` (fixed), those of the
 top wall ``group == TOP`` (velocity-driven, or servo-controlled in y under the load P·L);
-free grains ``-1``. :func:`loose_cell` assembles the initial state and
-:func:`cell_simulation` turns any state of the cell into a :class:`micromacro.dem.Simulation`
+free grains ``-1``. :func:`loose_cell` assembles the initial state between two bonded rows,
+:func:`glue_bands` makes the walls out of the top and bottom layers of a dense periodic packing,
+and :func:`cell_simulation` turns any state of the cell into a :class:`micromacro.dem.Simulation`
 (used by the compression protocol and by the scenes' shear runs alike).
 """
 import numpy as np
 
 from ..dem import Box, Particles, RigidWall, Simulation
 from ..io.snapshot import Snapshot
-from .lattice import lattice_fill
+from .placement import random_placement
 
 BOTTOM, TOP = 0, 1  # wall groups
 
 
-def loose_cell(rng, diameters, width, bottom, top, rotation=True, gap=0.01):
-    """Grains on the loose lattice between two walls: the starting state of a compression.
+def loose_cell(rng, diameters, width, bottom, top, rotation=True, solid_fraction=0.5, gap=0.01):
+    """Grains placed at random between two walls: the starting state of a compression.
 
     Parameters
     ----------
@@ -25,12 +26,15 @@ def loose_cell(rng, diameters, width, bottom, top, rotation=True, gap=0.01):
         Diameters of the free grains (m).
     width : float
         Periodic width L (m).
-    bottom, top : BondedRow or GluedLayer
+    bottom, top : BondedRow
         Wall kinds (:mod:`micromacro.packing.walls`).
     rotation : bool
         Give the state a rotational degree of freedom (``omega`` [n, 1]) or none ([n, 0]).
+    solid_fraction : float
+        Solid fraction of the free grains' band (random sequential addition,
+        :func:`~micromacro.packing.placement.random_placement`; at most ≈ 0.5).
     gap : float
-        Clearance between the layers, in units of the largest grain diameter.
+        Clearance between the band and each wall, in units of the largest grain diameter.
 
     Returns
     -------
@@ -39,10 +43,13 @@ def loose_cell(rng, diameters, width, bottom, top, rotation=True, gap=0.01):
         grains; box y from ``-max D`` below the bottom wall to twice the top wall's height
         (room for dilation; y is not periodic).
     """
+    diameters = np.asarray(diameters, dtype=float)
     clearance = gap * np.max(diameters)
     xb, db, y = bottom.build(rng, width, 0.0)
-    xg, y = lattice_fill(rng, diameters, width, y + clearance)
-    xt, dt, y_top = top.build(rng, width, y + clearance)
+    band = np.sum(np.pi * diameters**2 / 4) / (solid_fraction * width)
+    xg = random_placement(rng, diameters / 2, (width, band), periodic_y=False)
+    xg[:, 1] += y + clearance
+    xt, dt, y_top = top.build(rng, width, y + band + 2 * clearance)
     x = np.vstack([xg, xb, xt])
     diam = np.concatenate([diameters, db, dt])
     group = np.concatenate([np.full(len(xg), -1), np.full(len(xb), BOTTOM), np.full(len(xt), TOP)]).astype(np.int32)
@@ -50,6 +57,43 @@ def loose_cell(rng, diameters, width, bottom, top, rotation=True, gap=0.01):
     return Snapshot(t=0.0, x=x, v=np.zeros_like(x), omega=np.zeros((n, 1 if rotation else 0)), radius=diam / 2,
                     mass=None, group=group, contacts=None, box_lo=np.array([0.0, -np.max(diam)]),
                     box_hi=np.array([width, 2 * y_top]), periodic=np.array([True, False]))
+
+
+def glue_bands(x, radius, length, thickness, density, rotation=False):
+    """A cell whose walls are the bottom and top layers of a dense doubly periodic packing (seed 004 §2.2).
+
+    The grains with centres in the lowest ``thickness`` of the box [0, L_x) × [0, L_y) are glued
+    to wall BOTTOM, those in the highest ``thickness`` to wall TOP; y becomes non-periodic, with
+    room above for dilation (box y from −r_max to 1.5 L_y).
+
+    Parameters
+    ----------
+    x : ndarray [n, 2]
+        Centres (m) of the periodic packing, y in [0, L_y).
+    radius : ndarray [n]
+        Radii (m).
+    length : (float, float)
+        Box lengths (m).
+    thickness : float
+        Wall thickness t_w (m; 3 d in seed 004).
+    density : float
+        ρ (kg/m³), for the 2D masses ρπr².
+    rotation : bool
+        Rotational degree of freedom (``omega`` [n, 1]) or none.
+
+    Returns
+    -------
+    Snapshot
+        At rest, groups −1 (free), BOTTOM, TOP; periodic in x only.
+    """
+    n = len(radius)
+    group = np.full(n, -1, np.int32)
+    group[x[:, 1] < thickness] = BOTTOM
+    group[x[:, 1] >= length[1] - thickness] = TOP
+    return Snapshot(t=0.0, x=np.array(x, dtype=float), v=np.zeros((n, 2)), omega=np.zeros((n, 1 if rotation else 0)),
+                    radius=np.asarray(radius, dtype=float), mass=density * np.pi * np.asarray(radius) ** 2, group=group,
+                    contacts=None, box_lo=np.array([0.0, -np.max(radius)]), box_hi=np.array([length[0], 1.5 * length[1]]),
+                    periodic=np.array([True, False]))
 
 
 def cell_simulation(state, density, model, top_velocity, load=None, damping=0.0, **options):

@@ -6,8 +6,9 @@ Three phases, each stopped at ``max_time`` if not done (reported in the statisti
    impact) until its contact force reaches the load P·L;
 2. frictionless, the top wall's height under the servo at P, critically damped
    (:func:`~micromacro.packing.cell.servo_damping`), until the kinetic energy per grain
-   E/N < ``settle_energy`` · P ⟨D⟩² (frictionless packings keep rattling; this only settles
-   the compression);
+   E/N < ``settle_energy`` · P ⟨D⟩² (10⁻⁶: the frictionless network must reach its jammed,
+   nearly isostatic state before friction freezes it; stopping at 10⁻⁴ left seed 002's cell
+   at Z = 3.33 instead of 3.72, the paper's initial Z being 3.6);
 3. only if the model is frictional (μ_c > 0): friction on, until E/N < ``relax_energy`` · P ⟨D⟩².
 
 Compressing frictionless first gives the dense random state (φ ≈ 0.84 for the 2D polydisperse
@@ -42,7 +43,7 @@ class Compression:
     pressure: float
     max_time: float
     speed: float = 0.2
-    settle_energy: float = 1e-4
+    settle_energy: float = 1e-6
     relax_energy: float = 1e-7
     every: int = 1000
 

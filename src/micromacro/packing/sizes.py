@@ -1,4 +1,4 @@
-"""Grain-size laws of the 2D scenes: uniform in diameter (seed 002) or uniform in area (seed 004).
+"""Grain-size laws of the 2D scenes: uniform in diameter (seed 002) or equal area per size class (seed 004).
 
 A :class:`SizeLaw` draws diameters and gives the moments the cell geometry needs
 (mean diameter, mean disk area), so that a scene sets its number of grains from a
@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-LAWS = ("diameter", "area")
+LAWS = ("diameter", "equal_area")
 
 
 @dataclass(frozen=True)
@@ -17,10 +17,12 @@ class SizeLaw:
 
     Parameters
     ----------
-    kind : {"diameter", "area"}
+    kind : {"diameter", "equal_area"}
         ``"diameter"``: D ~ U(lo, hi) (seed 002: D ~ U(d(1 − p), d(1 + p)));
-        ``"area"``: D² ~ U(lo², hi²), i.e. the disk area is uniform (seed 004:
-        D in [D_min, 2 D_min]).
+        ``"equal_area"``: every diameter class holds the same total area (seed 004 §2.2,
+        D in [D_min, 2 D_min]), i.e. a number density n(D) ∝ D⁻²; the mean diameter is
+        d = lo r ln r/(r − 1) with r = hi/lo, so D_max = 2 D_min = d/ln 2 as the paper prints
+        (a law with D² uniform would give d = 14/9 D_min instead).
     lo, hi : float
         Smallest and largest diameter (m), 0 < lo ≤ hi.
     """
@@ -41,27 +43,32 @@ class SizeLaw:
         return cls("diameter", d * (1 - p), d * (1 + p))
 
     @classmethod
-    def uniform_area(cls, d_min, ratio=2.0):
-        """Seed 004: disk areas uniform, diameters in [d_min, ratio · d_min]."""
-        return cls("area", d_min, ratio * d_min)
+    def equal_area(cls, d_mean, ratio=2.0):
+        """Seed 004: equal area per diameter class, mean diameter ``d_mean``, D_max/D_min = ``ratio`` (> 1)."""
+        if not ratio > 1:
+            raise ValueError(f"size_ratio must exceed 1, got {ratio!r}")
+        lo = d_mean * (ratio - 1) / (ratio * np.log(ratio))
+        return cls("equal_area", lo, ratio * lo)
 
     def draw(self, rng, n):
-        """``n`` diameters (m) from ``rng`` (numpy Generator)."""
+        """``n`` diameters (m) from ``rng`` (numpy Generator); the equal-area law by inverting its
+        cumulative distribution, 1/D = 1/lo − u (1/lo − 1/hi)."""
+        u = rng.uniform(0.0, 1.0, n)
         if self.kind == "diameter":
-            return rng.uniform(self.lo, self.hi, n)
-        return np.sqrt(rng.uniform(self.lo**2, self.hi**2, n))
+            return self.lo + u * (self.hi - self.lo)
+        return 1.0 / (1.0 / self.lo - u * (1.0 / self.lo - 1.0 / self.hi))
 
     def mean_diameter(self):
-        """⟨D⟩ (m): (lo + hi)/2, or (2/3)(hi³ − lo³)/(hi² − lo²) for the area law."""
+        """⟨D⟩ (m): (lo + hi)/2, or lo hi ln(hi/lo)/(hi − lo) for the equal-area law."""
         if self.kind == "diameter" or self.hi == self.lo:
             return 0.5 * (self.lo + self.hi)
-        return 2.0 / 3.0 * (self.hi**3 - self.lo**3) / (self.hi**2 - self.lo**2)
+        return self.lo * self.hi * np.log(self.hi / self.lo) / (self.hi - self.lo)
 
     def mean_square_diameter(self):
-        """⟨D²⟩ (m²): (lo² + lo hi + hi²)/3, or (lo² + hi²)/2 for the area law."""
+        """⟨D²⟩ (m²): (lo² + lo hi + hi²)/3, or lo hi for the equal-area law."""
         if self.kind == "diameter":
             return (self.lo**2 + self.lo * self.hi + self.hi**2) / 3.0
-        return 0.5 * (self.lo**2 + self.hi**2)
+        return self.lo * self.hi
 
     def mean_area(self):
         """⟨π D²/4⟩ (m²): mean disk area."""

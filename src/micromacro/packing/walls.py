@@ -1,20 +1,14 @@
 """Rough walls made of grains glued to a rigid body (:class:`micromacro.dem.RigidWall`).
 
-Two kinds, one interface ``wall.build(rng, width, y_lo) -> (x [m, 2], diameters [m], top)``
-(the wall's grains filling the band above ``y_lo`` and the band's upper edge):
-
-- :class:`BondedRow` (seed 002): one row of touching monodisperse disks of diameter d,
-  centres at y_lo + d/2, spacing d, so the width must be a whole number of d;
-- :class:`GluedLayer` (seed 004): grains drawn from the flow's size law on the loose
-  lattice of :func:`~micromacro.packing.lattice.lattice_fill`, as many rows as fill
-  ``thickness`` (3 d in the paper).
+:class:`BondedRow` (seed 002): one row of touching monodisperse disks of diameter d, centres
+at y_lo + d/2, spacing d, so the width must be a whole number of d; ``wall.build(rng, width,
+y_lo) -> (x [m, 2], diameters [m], top)`` gives the wall's grains and the row's upper edge.
+Seed 004's walls, layers of the flow's own grains 3 d thick, are cut out of a dense packing
+instead (:func:`micromacro.packing.cell.glue_bands`).
 """
 from dataclasses import dataclass
 
 import numpy as np
-
-from .lattice import lattice_fill, rows_for, sites_per_row
-from .sizes import SizeLaw
 
 
 @dataclass(frozen=True)
@@ -34,17 +28,3 @@ class BondedRow:
         n = self.count(width)
         x = np.column_stack([(np.arange(n) + 0.5) * self.d, np.full(n, y_lo + self.d / 2)])
         return x, np.full(n, self.d), y_lo + self.d
-
-
-@dataclass(frozen=True)
-class GluedLayer:
-    """A layer ``thickness`` (m) thick of grains of ``law`` (:class:`~micromacro.packing.sizes.SizeLaw`)."""
-
-    law: SizeLaw
-    thickness: float
-
-    def build(self, rng, width, y_lo):
-        rows = rows_for(self.thickness, width, self.law.hi)
-        diameters = self.law.draw(rng, rows * sites_per_row(width, self.law.hi))
-        x, top = lattice_fill(rng, diameters, width, y_lo, d_max=self.law.hi)
-        return x, diameters, top

@@ -65,84 +65,9 @@ from ..io.snapshot import Snapshot
 
 
 # --------------------------------------------------------------------- grains
-@dataclass(frozen=True)
-class AreaFractionLaw:
-    """Diameters on [lo, hi] with equal total area in every diameter class (seed 004 §2.2).
-
-    The number density is n(D) ∝ D⁻², so the mean diameter is
-    d = lo r ln r/(r − 1) with r = hi/lo (d = 2 ln2 D_min for r = 2, i.e.
-    D_max = 2 D_min = d/ln2, as printed in the paper) and ⟨D²⟩ = lo hi.
-    (A law with D² uniform, :meth:`micromacro.packing.SizeLaw.uniform_area`,
-    has d = 14/9 D_min instead, which contradicts D_max = d/ln2.) Drawn by
-    inverting the cumulative distribution, 1/D = 1/lo − u (1/lo − 1/hi) with
-    u uniform in [0, 1). Same interface as :class:`micromacro.packing.SizeLaw`.
-    """
-
-    lo: float
-    hi: float
-
-    @classmethod
-    def from_mean(cls, d_mean, ratio=2.0):
-        """The law of mean diameter ``d_mean`` and D_max/D_min = ``ratio`` (> 1)."""
-        if not ratio > 1:
-            raise ValueError(f"size_ratio must exceed 1, got {ratio!r}")
-        lo = d_mean * (ratio - 1) / (ratio * np.log(ratio))
-        return cls(lo, ratio * lo)
-
-    def draw(self, rng, n):
-        """``n`` diameters (m) from ``rng`` (numpy Generator)."""
-        u = rng.uniform(0.0, 1.0, n)
-        return 1.0 / (1.0 / self.lo - u * (1.0 / self.lo - 1.0 / self.hi))
-
-    def mean_diameter(self):
-        """⟨D⟩ = lo hi ln(hi/lo)/(hi − lo) (m)."""
-        return self.lo * self.hi * np.log(self.hi / self.lo) / (self.hi - self.lo)
-
-    def mean_square_diameter(self):
-        """⟨D²⟩ = lo hi (m²)."""
-        return self.lo * self.hi
-
-    def mean_area(self):
-        """⟨π D²/4⟩ (m²)."""
-        return np.pi * self.mean_square_diameter() / 4.0
-
-
 def grain_area(radius):
     """Area of each grain (m²); the one place that knows grains are disks."""
     return np.pi * np.asarray(radius) ** 2
-
-
-def random_placement(radius, length, rng, max_tries=2000):
-    """Random sequential placement of disks without overlap in a periodic box [0, L)².
-
-    Grains are placed largest first; each is tried at uniform random positions
-    (at most ``max_tries``) until it overlaps no grain already placed (minimum image).
-
-    Returns
-    -------
-    ndarray [n, 2]
-        Positions in the original order of ``radius``.
-
-    Raises
-    ------
-    RuntimeError
-        When a grain finds no room (solid fraction too high for this protocol).
-    """
-    length = np.asarray(length, dtype=float)
-    order = np.argsort(-radius, kind="stable")
-    x = np.zeros((len(radius), 2))
-    for k, i in enumerate(order):
-        placed = order[:k]
-        for _ in range(max_tries):
-            trial = rng.uniform(0.0, 1.0, 2) * length
-            sep = trial - x[placed]
-            sep -= length * np.round(sep / length)
-            if np.all(np.einsum("ij,ij->i", sep, sep) >= (radius[placed] + radius[i]) ** 2):
-                x[i] = trial
-                break
-        else:
-            raise RuntimeError(f"random_placement: no room for grain {k} of {len(radius)} after {max_tries} tries")
-    return x
 
 
 # --------------------------------------------------------------------- scene
@@ -194,8 +119,8 @@ class InertialShear:
         return ContactModel(kn=self.kn, kt_ratio=0.0, restitution=self.restitution, mu=0.0, tangential="none")
 
     def size_law(self):
-        """The grains' :class:`AreaFractionLaw` (mean d, D_max/D_min)."""
-        return AreaFractionLaw.from_mean(self.d, self.size_ratio)
+        """The grains' size law: equal area per class (:meth:`micromacro.packing.SizeLaw.equal_area`)."""
+        return packing.SizeLaw.equal_area(self.d, self.size_ratio)
 
     def shear_rate(self, inertial_number):
         """Nominal γ̇ = I/τ (1/s)."""
@@ -233,7 +158,7 @@ def _relax(scene, x, radius, length, model, opts):
 def compress_isotropic(scene, radius, length, rng, opts, progress=lambda record: None):
     """Frictionless isotropic compression of disks in a doubly periodic box (rigid-limit RCP protocol).
 
-    Grains start at random (:func:`random_placement`) at solid fraction
+    Grains start at random (:func:`micromacro.packing.random_placement`) at solid fraction
     ``opts["start"]``. Each stage shrinks the box and the positions
     affinely by a linear strain ε and relaxes the grains from rest
     (:func:`_relax`; restitution e damps the contacts, restarts from rest
@@ -269,7 +194,7 @@ def compress_isotropic(scene, radius, length, rng, opts, progress=lambda record:
         Per kept stage ``nu``, ``p`` (Pa), ``steps`` (cumulative, undone stages included).
     """
     length = np.asarray(length, dtype=float).copy()
-    x = random_placement(radius, length, rng)
+    x = packing.random_placement(rng, radius, length)
     area = grain_area(radius).sum()
     model = scene.contact_model()
     records, steps, strain, fine = [], 0, opts["strain"], opts["fine"] / scene.kappa
@@ -340,14 +265,12 @@ def make_packing(scene, rng, opts, progress=lambda record: None):
     """Dense S2 packing with its two glued walls, as in seed 004 §2.2, and its statistics.
 
     The paper glues the grains of the bottom and top layers (3 d thick) of a
-    dense packing. :mod:`micromacro.packing` builds its glued layers on the
-    loose start lattice instead (walls at ν ≈ 0.4, with holes that free grains
-    sink into), so this scene builds on its pieces: grains of the size law in a
-    doubly periodic box of aspect L/(H + t_w) are compressed isotropically to
-    ≈ σ_yy (:func:`compress_isotropic`, ``opts`` its parameters); the grains
-    with centres in the bottom t_w of the box form wall BOTTOM, those in the
-    top t_w wall TOP (t_w = 3 d), and y becomes non-periodic, with room above
-    for dilation. The shear runs' servo then brings the stack to σ_yy.
+    dense packing: grains of the size law in a doubly periodic box of aspect
+    L/(H + t_w) are compressed isotropically to ≈ σ_yy (:func:`compress_isotropic`,
+    ``opts`` its parameters), then :func:`micromacro.packing.glue_bands` glues
+    the grains with centres in the bottom t_w and in the top t_w of the box
+    (t_w = 3 d; the walls' mean heights are then H apart) and makes y
+    non-periodic. The shear runs' servo then brings the stack to σ_yy.
 
     Returns
     -------
@@ -365,15 +288,10 @@ def make_packing(scene, rng, opts, progress=lambda record: None):
     width0 = np.sqrt(grain_area(radius).sum() / opts["start"] / aspect)
     x, length, records = compress_isotropic(scene, radius, np.array([width0, width0 * aspect]), rng, opts, progress)
     band = scene.wall_thickness / (scene.height + scene.wall_thickness) * length[1]
-    group = np.full(n, -1, np.int32)
-    group[x[:, 1] < band] = packing.BOTTOM
-    group[x[:, 1] >= length[1] - band] = packing.TOP
-    snap = Snapshot(t=0.0, x=x, v=np.zeros_like(x), omega=np.zeros((n, 0)), radius=radius,
-                    mass=scene.density * grain_area(radius), group=group,
-                    contacts=None, box_lo=np.array([0.0, -scene.d]), box_hi=np.array([length[0], 1.5 * length[1]]),
-                    periodic=np.array([True, False]))
+    snap = packing.glue_bands(x, radius, length, band, scene.density)
     snap = packing.cell_simulation(snap, scene.density, scene.contact_model(), (0.0, 0.0), n_c=scene.n_c,
                                    skin=scene.skin, max_overlap=scene.max_overlap).snapshot()  # with its contacts
+    group = snap.group
     stats = {"n_grains": int(np.sum(group < 0)),
              "n_wall": [int(np.sum(group == k)) for k in (packing.BOTTOM, packing.TOP)],
              "height_d": packing.wall_gap(snap) / scene.d, "width_d": float(length[0] / scene.d),
