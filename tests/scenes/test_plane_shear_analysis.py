@@ -78,8 +78,9 @@ def test_compare_with_paper_covers_the_reference_numbers():
     law = lambda i, p: p[0] + (p[1] - p[0]) / (p[2] / i + 1)  # noqa: E731
     I = np.array([0.033, 0.07, 0.13])
     steady = pd.DataFrame({"V_s": [0.5, 1.0, 2.0], "I": I, "mu_e": law(I, ps.PAPER_TABLE2["mu_e"]),
-                           "a_c": [0.34, 0.4, 0.47], "a_n": [0.23, 0.26, 0.3], "a_t": [0.06, 0.07, 0.09]})
-    for key in ("a_c", "a_n", "a_t", "I", "mu_e"):
+                           "a_c": [0.34, 0.4, 0.47], "a_n": [0.23, 0.26, 0.3], "a_t": [0.06, 0.07, 0.09],
+                           "exx_rate": [0.97, 1.0, 1.03]})
+    for key in ("a_c", "a_n", "a_t", "I", "mu_e", "exx_rate"):
         steady[key + "_err"] = 0.0
     fits = {name: {"params": {k: {"value": v, "stderr": None} for k, v in zip(("mu_s", "mu_2", "I0"), p)},
                    "reliable": True, "why": []}
@@ -94,6 +95,10 @@ def test_compare_with_paper_covers_the_reference_numbers():
                                         "fraction of T+A snapshots with mu' > mu_e (indicative 0.5)"]
     scaled = rows.set_index("quantity").loc["t_T x (96 d/H)^2 (s)", "measured"]
     assert scaled == pytest.approx(0.4 * 16)
+    # one equivalent-shear-rate row per velocity, and their mean
+    exx = rows[rows["quantity"].str.startswith("exx_rate steady at V_s")]
+    assert list(exx["measured"]) == [0.97, 1.0, 1.03]
+    assert rows.set_index("quantity").loc["exx_rate steady, mean over the V_s", "measured"] == pytest.approx(1.0)
     assert (rows["quantity"].str.startswith("table 2")).sum() == 9
     # the same numbers from an unreliable fit fail, and the row says why
     fits["mu_e"] = dict(fits["mu_e"], reliable=False, why=["5 points for 3 free parameters"])

@@ -4,8 +4,9 @@ Geometry (seed 002 §2.1, REFERENCE §S1): polydisperse disks (diameters uniform
 in d(1 ± p)) between two rough plates, each a row of bonded monodisperse disks
 of diameter d touching one another; periodic in x with width L; no gravity.
 The bottom plate is fixed; the top plate slides at V and carries the normal
-load P·L through a servo on its height (rigid body of the plate's own mass:
-M ÿ = F_y − P L, see :class:`micromacro.dem.RigidWall`).
+load P·L through a servo on its height (rigid body of the plate's own mass,
+critically damped: M ÿ = F_y − P L − c ẏ, see :class:`micromacro.dem.RigidWall`
+and :func:`shear_simulation`).
 
 Model choices, and why:
 - 2D disks with rotation: the paper is 2D and frictional (μ_c = 0.4), so spins
@@ -31,8 +32,8 @@ layers (≈ 3–4 d at each plate) take a larger share of the gap, bulk averages
 rest on fewer grains (larger statistical errors), and the 1 % flowing-layer
 threshold is crossed by creep fluctuations sooner in a thin cell.
 
-Packing protocol (:mod:`micromacro.packing`): grains on a loose jittered
-triangular lattice between the two bonded rows, compressed frictionless by the
+Packing protocol (:mod:`micromacro.packing`): grains placed at random (random
+sequential addition at φ = 0.5) between the two bonded rows, compressed frictionless by the
 top plate to P (friction off so that the packing reaches the dense random state
 of the paper's φ ≈ 0.84 rather than a looser frictional one), settled under the
 critically damped servo, then relaxed with friction μ_c until the kinetic energy
@@ -125,7 +126,7 @@ def sim_options(scene):
 def make_packing(scene, rng, max_time, progress=lambda sim: None):
     """Generate the dense S1 packing (module docstring) and return (simulation, statistics).
 
-    Loose lattice between two bonded rows (:func:`micromacro.packing.loose_cell`), then the
+    Random loose start between two bonded rows (:func:`micromacro.packing.loose_cell`), then the
     compression protocol of :func:`micromacro.packing.compress` at P, friction μ_c on at the end.
     """
     wall = packing.BondedRow(scene.d)
@@ -150,11 +151,22 @@ def packing_summary(snapshot, scene):
 
 
 def shear_simulation(scene, state, paper_velocity):
-    """The shear run: the packing at rest, the top plate sliding at the scaled velocity under
-    the servo load P·L without damping (constant load, as in the paper)."""
-    return packing.cell_simulation(packing.at_rest(state), scene.density, scene.contact_model(scene.mu),
+    """The shear run: the packing at rest, the top plate sliding at the scaled velocity and held
+    at the normal stress P by the critically damped servo (:func:`micromacro.packing.servo_damping`).
+
+    Seed 002 §3.2 adjusts the plate's height by the stress error ("once σ_n/P exceeds 1.0, the
+    top plate moves slightly upward ... and vice versa"): a controller, not a free body. An
+    undamped plate under the constant load P·L rings instead: at V_s = 2.5 m/s its height
+    fluctuated twice as much (96 µm against 44 µm rms), the bulk σ_yy by 36 %, and the grains
+    slipped at the top plate more than at the bottom one, so that ε̇ᵉₓₓ stayed at 0.86 instead of
+    0.99 (1.5 s runs of the default cell). The damping c = 2 sqrt(k_n L/H M) acts on the plate's
+    vertical velocity only, so the mean load stays P·L.
+    """
+    model = scene.contact_model(scene.mu)
+    return packing.cell_simulation(packing.at_rest(state), scene.density, model,
                                    (scene.plate_velocity(paper_velocity), 0.0),
-                                   load=scene.pressure * scene.plate_count() * scene.d, **sim_options(scene))
+                                   load=scene.pressure * scene.plate_count() * scene.d,
+                                   damping=packing.servo_damping(state, scene.density, model.kn), **sim_options(scene))
 
 
 def series_sample(sim, scene, plate_velocity):
@@ -224,7 +236,8 @@ def steady_rheology(fields, bulk, snapshots, series, t_from, scene):
         (stress incl. kinetic part, seed 002 eq. 10), with standard errors
         (``*_err``: block errors of the profile, averaged over the bulk);
         ``mu_prime`` = ⟨σ_t⟩/⟨σ_n⟩ at the top plate (eq. 11) and its error from
-        the series' scatter (blocks of the window); ``a_c``, ``a_n``, ``a_t``,
+        the series' scatter (blocks of the window); the equivalent shear rate
+        ``exx_rate`` (ε̇ᵉₓₓ, eq. 9) with its block error; ``a_c``, ``a_n``, ``a_t``,
         ``mu_star`` = ½(a_c + a_n + a_t) (eq. 6, tensor method, mean over
         snapshots, standard error of the mean); bulk solid fraction ``phi``;
         contacts per grain ``Z``, strong and weak contact numbers ``N_s``, ``N_w``, the
@@ -248,6 +261,8 @@ def steady_rheology(fields, bulk, snapshots, series, t_from, scene):
     sn, st = series["sigma_n"][steady], series["sigma_t"][steady]
     row["mu_prime"] = st.mean() / sn.mean()
     row["mu_prime_err"] = _block_error(st / sn.mean())
+    exx = series["exx_rate"][steady]
+    row["exx_rate"], row["exx_rate_err"] = exx.mean(), _block_error(exx)
     aniso = [anisotropy_tensor(s) for s in snapshots]
     for name in ("a_c", "a_n", "a_t"):
         values = np.array([getattr(a, name) for a in aniso])
@@ -507,6 +522,11 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
     m = lambda key: steady_mean(s, key, t_from)  # noqa: E731
     scale = (PAPER_HEIGHT / height_d) ** 2
     rows = [_row("exx_rate steady", 1.0, *m("exx_rate"), bound=0.05)]
+    rows += [_row(f"exx_rate steady at V_s = {r['V_s']:g} (run series)", 1.0, r["exx_rate"], r["exx_rate_err"], bound=0.05)
+             for _, r in steady.iterrows()]
+    mean_exx = steady["exx_rate"].mean()
+    rows.append(_row("exx_rate steady, mean over the V_s", 1.0, mean_exx,
+                     np.sqrt(np.sum(steady["exx_rate_err"] ** 2)) / len(steady), bound=0.05))
     rows += [_row("t_T (s), T ends at DH_F = 1", 6.5, stages["t_T"]),
              _row("t_T x (96 d/H)^2 (s)", 6.5, stages["t_T"] * scale),
              _row("t_S (s), S starts", 27.0, stages["t_S"]),
