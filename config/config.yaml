@@ -28,6 +28,7 @@ plane_shear:              # scene S1: 2D plane shear of frictional disks (seed 0
   height: 20              # H/d (paper: 96); V_s scaled by H/96 keeps I (docs/s1.md)
   solid_fraction: 0.84    # sets N = phi L H / <pi r^2>
   pressure: 50.0          # P (Pa)
+  servo_damping_ratio: 0.0 # top plate: a free body under the load P L (1: critically damped; docs/s1.md)
   packing_time: 0.5       # longest time of each packing phase (s)
   velocities: [0.5, 1.0, 1.5, 2.0, 2.5]   # paper's V_s (m/s) -> I = 0.033 ... 0.17
   transient_velocity: 0.5 # V_s of the transient figures 2, 4-8 (as in the paper)
@@ -78,6 +79,7 @@ inertial_shear:           # scene S2: inertial shear of frictionless disks betwe
   rcp:
     samples: 3            # independent samples
     grains: 400           # grains per sample (~ the shear cell's)
+    relax_cycles: [10, 100]   # t_c per quench cycle: 10 -> nu_RCP 0.839, 100 -> 0.843 (docs/s2.md)
   inertial_numbers: [0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001]   # nominal I (paper: 6.2e-6 ... 0.2)
   strain: 4.0             # shear strain per run (paper: 4 at small I ... 50 at large I)
   min_time: 100           # and at least 100 tau per run

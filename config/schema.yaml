@@ -72,6 +72,7 @@ properties:
       height: {type: number, minimum: 4, default: 24, description: "target height H/d of the packing between the plates"}
       solid_fraction: {type: number, minimum: 0.3, maximum: 0.9, default: 0.84, description: "expected solid fraction, sets the number of grains N = phi L (H - pi d/4) / <pi r^2> (free area between the plate centre lines)"}
       pressure: {type: number, exclusiveMinimum: 0, default: 50.0, description: "normal stress P held by the top plate's servo (Pa, per unit thickness)"}
+      servo_damping_ratio: {type: number, minimum: 0, default: 0.0, description: "damping of the top plate's height in units of its critical damping 2 sqrt(k_n L/H M) (0: a free plate under the load P L; docs/s1.md)"}
       packing_time: {type: number, exclusiveMinimum: 0, default: 0.5, description: "longest time of each packing phase (compression, frictionless settling, frictional relaxation) (s); each stops earlier once done"}
       velocities:
         type: array
@@ -154,6 +155,12 @@ properties:
         default: {}
         properties:
           samples: {type: integer, minimum: 1, default: 3, description: "independent samples"}
+          relax_cycles:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+            default: [10, 100]
+            description: "relaxation cycle lengths (t_c) of the compression, one protocol each (the same samples); the RCP is protocol-dependent and their spread is part of its uncertainty"
           grains: {type: integer, minimum: 16, default: 400, description: "grains per sample"}
       inertial_numbers:
         type: array

@@ -298,25 +298,25 @@ def _s2_reference(params):
 
 @rule
 def inertial_shear_rcp(inputs, outputs, params, wildcards, log=None, threads=1):
-    """Random close packing of S2's size law: isotropic frictionless compression of periodic samples."""
+    """Random close packing of S2's size law: isotropic frictionless compression of periodic samples,
+    each sample compressed once per relaxation protocol (``rcp.relax_cycles``)."""
     from .scenes import inertial_shear as s2
 
     logger = get_logger("inertial_shear_rcp", log)
     cfg = params["scene"]
     scene = _s2_scene(params)
     start, samples, steps = time.perf_counter(), [], 0
-    for k in range(cfg["rcp"]["samples"]):
-        seed = _seed(params["seed"], "inertial_shear", "rcp", str(k))
-        result = s2.measure_rcp(scene, cfg["rcp"]["grains"], np.random.default_rng(seed), cfg["compression"])
-        logger.info("sample %d (seed %d): nu(sigma_yy) = %.5f, nu_J = %.5f, B = %.4g Pa, %d steps", k, seed,
-                    result["nu_p"], result["nu_J"], result["bulk_modulus"], result["steps"])
-        samples.append(dict(result, seed=seed))
-        steps += result["steps"]
-    summary = {}
-    for key in ("nu_p", "nu_J"):
-        values = np.array([s[key] for s in samples])
-        summary[key] = float(values.mean())
-        summary[key + "_err"] = float(values.std(ddof=1) / np.sqrt(len(values))) if len(values) > 1 else None
+    for relax in cfg["rcp"]["relax_cycles"]:
+        opts = dict(cfg["compression"], relax=relax)
+        for k in range(cfg["rcp"]["samples"]):
+            seed = _seed(params["seed"], "inertial_shear", "rcp", str(k))
+            result = s2.measure_rcp(scene, cfg["rcp"]["grains"], np.random.default_rng(seed), opts)
+            logger.info("relax %g t_c, sample %d (seed %d): nu(sigma_yy) = %.5f, nu_J = %.5f, B = %.4g Pa, %d steps",
+                        relax, k, seed, result["nu_p"], result["nu_J"], result["bulk_modulus"], result["steps"])
+            samples.append(dict(result, seed=seed, relax=relax))
+            steps += result["steps"]
+    summary = s2.rcp_summary(samples)
+    logger.info("RCP: %s", summary)
     write_json(outputs["rcp"], {"provenance": provenance(params, steps=steps), "samples": samples, **summary})
     _perf(outputs["perf"], "inertial_shear_rcp", time.perf_counter() - start, steps, cfg["rcp"]["grains"], threads)
 

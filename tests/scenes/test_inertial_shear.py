@@ -21,6 +21,19 @@ def _tiny_config():
     return cfg
 
 
+def test_rcp_summary_adds_the_protocol_spread_to_the_statistical_error():
+    samples = [{"relax": r, "nu_p": v, "nu_J": v - 0.001} for r, vals in ((10, (0.83, 0.84)), (100, (0.85, 0.86)))
+               for v in vals]
+    out = s2.rcp_summary(samples)
+    assert out["nu_p"] == pytest.approx(0.845) and out["nu_J"] == pytest.approx(0.844)
+    # each protocol: standard error 0.005; half spread of the protocol means 0.01
+    assert out["nu_p_err"] == pytest.approx(np.hypot(0.005, 0.01))
+    assert [p["relax"] for p in out["protocols"]] == [10, 100]
+    assert out["protocols"][1]["nu_p"] == pytest.approx(0.855)
+    single = s2.rcp_summary([{"relax": 10, "nu_p": 0.84, "nu_J": 0.839}])
+    assert single["nu_p"] == 0.84 and single["nu_p_err"] is None
+
+
 def test_rcp_from_records_on_a_linear_branch():
     p = np.array([0.0, 0.01, 5.0, 30.0, 60.0, 90.0, 120.0])
     nu = np.where(p > 1.0, 0.84 + p / 1e5, np.array([0.80, 0.83, 0, 0, 0, 0, 0]))

@@ -260,6 +260,42 @@ def measure_rcp(scene, n_grains, rng, opts, progress=lambda record: None):
     return dict(rcp_from_records(records, scene.pressure), steps=records[-1]["steps"], records=records)
 
 
+def rcp_summary(samples):
+    """ν_RCP and ν_J over protocols: the mean of the protocols' sample means, with an error
+    that adds the protocols' half spread (systematic) to the mean standard error in quadrature.
+
+    Parameters
+    ----------
+    samples : list of dict
+        :func:`measure_rcp` results, each with its protocol's ``relax`` (t_c per cycle).
+
+    Returns
+    -------
+    dict
+        ``nu_p``, ``nu_p_err``, ``nu_J``, ``nu_J_err`` (errors None with one sample of one
+        protocol), and ``protocols``: per ``relax`` the sample means and standard errors.
+    """
+    relaxes = sorted({s["relax"] for s in samples})
+    protocols = []
+    for r in relaxes:
+        row = {"relax": r}
+        for key in ("nu_p", "nu_J"):
+            v = np.array([s[key] for s in samples if s["relax"] == r])
+            row[key] = float(v.mean())
+            row[key + "_err"] = float(v.std(ddof=1) / np.sqrt(len(v))) if len(v) > 1 else None
+        protocols.append(row)
+    out = {}
+    for key in ("nu_p", "nu_J"):
+        means = np.array([p[key] for p in protocols])
+        errs = np.array([np.nan if p[key + "_err"] is None else p[key + "_err"] for p in protocols])
+        known = np.isfinite(errs).any()
+        stat = float(np.sqrt(np.nanmean(errs**2))) if known else 0.0
+        out[key] = float(means.mean())
+        out[key + "_err"] = float(np.hypot(stat, 0.5 * np.ptp(means))) if known or len(means) > 1 else None
+    out["protocols"] = protocols
+    return out
+
+
 # --------------------------------------------------------------------- packing with glued walls
 def make_packing(scene, rng, opts, progress=lambda record: None):
     """Dense S2 packing with its two glued walls, as in seed 004 §2.2, and its statistics.

@@ -4,8 +4,8 @@ Geometry (seed 002 §2.1, REFERENCE §S1): polydisperse disks (diameters uniform
 in d(1 ± p)) between two rough plates, each a row of bonded monodisperse disks
 of diameter d touching one another; periodic in x with width L; no gravity.
 The bottom plate is fixed; the top plate slides at V and carries the normal
-load P·L through a servo on its height (rigid body of the plate's own mass,
-critically damped: M ÿ = F_y − P L − c ẏ, see :class:`micromacro.dem.RigidWall`
+load P·L through a servo on its height (rigid body of the plate's own mass:
+M ÿ = F_y − P L − c ẏ, c = 0 by default, see :class:`micromacro.dem.RigidWall`
 and :func:`shear_simulation`).
 
 Model choices, and why:
@@ -70,6 +70,7 @@ class PlaneShear:
     n_c: float
     skin: float
     max_overlap: float
+    servo_damping_ratio: float = 0.0
     relax_energy: float = 1e-7
 
     @classmethod
@@ -82,6 +83,7 @@ class PlaneShear:
             width=cfg["width"] * d, height=cfg["height"] * d, solid_fraction=cfg["solid_fraction"],
             pressure=cfg["pressure"], kappa=c["kappa"], kt_ratio=c["kt_ratio"], mu=c["mu"],
             restitution=c["restitution"], n_c=i["n_c"], skin=i["skin"] * d, max_overlap=i["max_overlap"],
+            servo_damping_ratio=cfg["servo_damping_ratio"],
         )
 
     @property
@@ -151,22 +153,25 @@ def packing_summary(snapshot, scene):
 
 
 def shear_simulation(scene, state, paper_velocity):
-    """The shear run: the packing at rest, the top plate sliding at the scaled velocity and held
-    at the normal stress P by the critically damped servo (:func:`micromacro.packing.servo_damping`).
+    """The shear run: the packing at rest, the top plate sliding at the scaled velocity under the
+    servo load P·L, with ``scene.servo_damping_ratio`` ζ times the critical damping
+    c = 2 sqrt(k_n L/H M) of its height (:func:`micromacro.packing.servo_damping`; it acts on
+    the plate's vertical velocity only, so the mean load stays P·L).
 
-    Seed 002 §3.2 adjusts the plate's height by the stress error ("once σ_n/P exceeds 1.0, the
-    top plate moves slightly upward ... and vice versa"): a controller, not a free body. An
-    undamped plate under the constant load P·L rings instead: at V_s = 2.5 m/s its height
-    fluctuated twice as much (96 µm against 44 µm rms), the bulk σ_yy by 36 %, and the grains
-    slipped at the top plate more than at the bottom one, so that ε̇ᵉₓₓ stayed at 0.86 instead of
-    0.99 (1.5 s runs of the default cell). The damping c = 2 sqrt(k_n L/H M) acts on the plate's
-    vertical velocity only, so the mean load stays P·L.
+    Default ζ = 0: a free plate under a constant load. Seed 002 §3.2 describes a controller
+    ("once σ_n/P exceeds 1.0, the top plate moves slightly upward ... and vice versa") without
+    its gain. The choice matters in a 20 d cell (docs/s1.md): ζ = 1 stops the plate's rattling
+    and the extra slip of the grains at the top plate (steady ε̇ᵉₓₓ 0.98–1.06 at all V_s against
+    0.92–1.01 at ζ = 0), but it resists the fast dilation at the start of shear (σ_n up to 2.5 P
+    at V_s = 0.5), which changes the transient (t_T 0.026 s against 0.31 s); ζ = 0.1 and 0.3
+    leave ε̇ᵉₓₓ at 0.90 and 0.88 at V_s = 2.5 (1.5 s runs).
     """
     model = scene.contact_model(scene.mu)
+    damping = scene.servo_damping_ratio * packing.servo_damping(state, scene.density, model.kn)
     return packing.cell_simulation(packing.at_rest(state), scene.density, model,
                                    (scene.plate_velocity(paper_velocity), 0.0),
-                                   load=scene.pressure * scene.plate_count() * scene.d,
-                                   damping=packing.servo_damping(state, scene.density, model.kn), **sim_options(scene))
+                                   load=scene.pressure * scene.plate_count() * scene.d, damping=damping,
+                                   **sim_options(scene))
 
 
 def series_sample(sim, scene, plate_velocity):
