@@ -90,12 +90,13 @@ _S2_RUN = ("strain", "min_time", "samples", "snapshots")
 STAGE_KEYS = {
     "plane_shear": {
         "packing": _COMMON + ("packing_time",),
-        "run": _COMMON + ("duration", "series_every", "snapshot_every"),
+        "run": _COMMON + ("servo_damping_ratio", "duration", "series_every", "snapshot_every"),
         "fields": ("grains", "coarse_grain"),
         "rheology": ("grains", "pressure", "height", "coarse_grain"),
         "transient": ("coarse_grain",),
         "compare": ("height", "coarse_grain"),
-        "cost": _COMMON + ("packing_time", "duration", "series_every", "snapshot_every", "coarse_grain", "cost"),
+        "cost": _COMMON + ("servo_damping_ratio", "packing_time", "duration", "series_every", "snapshot_every",
+                           "coarse_grain", "cost"),
     },
     "inertial_shear": {
         "rcp": _S2 + ("compression", "rcp"),

@@ -83,7 +83,7 @@ class PlaneShear:
             width=cfg["width"] * d, height=cfg["height"] * d, solid_fraction=cfg["solid_fraction"],
             pressure=cfg["pressure"], kappa=c["kappa"], kt_ratio=c["kt_ratio"], mu=c["mu"],
             restitution=c["restitution"], n_c=i["n_c"], skin=i["skin"] * d, max_overlap=i["max_overlap"],
-            servo_damping_ratio=cfg["servo_damping_ratio"],
+            servo_damping_ratio=cfg.get("servo_damping_ratio", 0.0),  # only the shear stages carry it
         )
 
     @property
