@@ -5,7 +5,12 @@ from snakemake.utils import min_version
 min_version("9.0")
 
 
-configfile: "config/config.yaml"
+# A config file given with --configfile replaces the default one instead of being merged into it
+# (each of config/*.yaml is complete; merging would add the default's cost variants to the smoke
+# and paper studies); --config key=value still overrides single keys.
+if not workflow.overwrite_configfiles:
+
+    configfile: "config/config.yaml"
 
 
 from micromacro.config import validate

@@ -48,6 +48,8 @@ def test_smoke_chain_builds_every_stage(smoke_twice):
             "figures/s1_fig13_mu_I.png", "figures/s1_fig13_mu_I.pdf", "fields/plane_shear/transient_v1.h5",
             "figures/s1_fig02_flow.png", "figures/s1_fig08_anisotropy.png",
             "cost/plane_shear/H8.json", "tables/s1_vs_paper.csv"} <= names
+    # the smoke config replaces the default one: none of the default study's cost variants run
+    assert {n for n in names if n.startswith("cost/") and n.endswith(".json")} == {"cost/plane_shear/H8.json"}
     assert {"packings/inertial_shear.h5", "packings/inertial_shear_rcp.json", "runs/inertial_shear/I0.2.h5",
             "runs/inertial_shear/probes/k1000_n2_e0.05.json", "fields/inertial_shear/I0.05.h5",
             "fits/inertial_shear/steady.csv", "fits/inertial_shear/fits.json", "tables/s2_vs_paper.csv",
@@ -98,6 +100,7 @@ def test_slurm_profile_plans_the_paper_scale(tmp_path):
     out = snakemake(tmp_path, "-n", "--profile", str(ROOT / "config" / "profiles" / "slurm"),
                     configfile="paper.yaml").stdout
     assert "rule plane_shear_run:" in out and "This was a dry-run" in out
+    assert out.count("rule plane_shear_cost:") == 4 and "H96_n25" in out and "H12_n100" not in out
 
 
 def test_default_study_plans_every_stage(tmp_path):
