@@ -3,7 +3,7 @@
 Usage::
 
     python benchmarks/compare_lammps.py [--scenes R2-4000,R3-8000] [--steps 20000] [--np 1]
-                                        [--lmp /path/to/lmp] [--quick]
+                                        [--lmp /path/to/lmp] [--quick] [--repeat 5]
 
 For each scene the sheared state of ``micromacro bench`` (two strain units, cached) is written
 as a LAMMPS data file (triclinic box whose tilt is the Lees–Edwards offset, positions mapped
@@ -112,6 +112,9 @@ def main(argv=None):
     ap.add_argument("--np", type=int, default=1, help="LAMMPS MPI ranks (the engine uses NUMBA_NUM_THREADS)")
     ap.add_argument("--lmp", default=None, help="LAMMPS executable (default: lmp, lmp_serial, lmp_mpi on PATH)")
     ap.add_argument("--quick", action="store_true", help="0.2 strain of preparation and 2000 steps")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="alternate the two codes this many times per scene and print the median ratio (the "
+                         "machine's speed drifts between runs; alternating exposes both codes to the same drift)")
     a = ap.parse_args(argv)
     lmp = find_lammps(a.lmp)
     if lmp is None:
@@ -127,16 +130,23 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as work:
         for name in a.scenes.split(","):
             sim = bench.sheared_state(name, strain)
-            lm = run_lammps(lmp, name, sim, steps, a.np, work)
-            ours = bench.time_scene(name, steps, strain)
-            print(f"{name}: LAMMPS {lm['rate']:.4g} particle-steps/s (p={lm['p']:.2f} mu={lm['mu']:.3f} Z={lm['Z']:.2f}) | "
-                  f"micromacro {ours['rate']:.4g} (p={ours['p']:.2f} mu={ours['mu']:.3f} Z={ours['Z']:.2f}) | "
-                  f"ratio {ours['rate'] / lm['rate']:.2f}", flush=True)
-            if a.np == 1 and numba.get_num_threads() == 1:
-                # on a shared machine: the same figures per CPU second (both single-threaded)
-                lm_cpu = lm["rate"] / lm["cpu_frac"]
-                our_cpu = ours["n"] * ours["steps"] / ours["cpu"]
-                print(f"{name}: per CPU second: LAMMPS {lm_cpu:.4g}, micromacro {our_cpu:.4g}, ratio {our_cpu / lm_cpu:.2f}")
+            ratios = []
+            for _ in range(a.repeat):
+                lm = run_lammps(lmp, name, sim, steps, a.np, work)
+                ours = bench.time_scene(name, steps, strain)
+                ratios.append(ours["rate"] / lm["rate"])
+                print(f"{name}: LAMMPS {lm['rate']:.4g} particle-steps/s (p={lm['p']:.2f} mu={lm['mu']:.3f} "
+                      f"Z={lm['Z']:.2f}) | micromacro {ours['rate']:.4g} (p={ours['p']:.2f} mu={ours['mu']:.3f} "
+                      f"Z={ours['Z']:.2f}) | ratio {ratios[-1]:.2f}", flush=True)
+                if a.np == 1 and numba.get_num_threads() == 1:
+                    # on a shared machine: the same figures per CPU second (both single-threaded)
+                    lm_cpu = lm["rate"] / lm["cpu_frac"]
+                    our_cpu = ours["n"] * ours["steps"] / ours["cpu"]
+                    print(f"{name}: per CPU second: LAMMPS {lm_cpu:.4g}, micromacro {our_cpu:.4g}, "
+                          f"ratio {our_cpu / lm_cpu:.2f}")
+            if a.repeat > 1:
+                print(f"{name}: median ratio {np.median(ratios):.2f} over {a.repeat} alternating runs "
+                      f"(min {min(ratios):.2f}, max {max(ratios):.2f})", flush=True)
     return 0
 
 
