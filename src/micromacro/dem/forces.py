@@ -94,11 +94,13 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     return ovmax
 
 
-@jit(**HOT)
-def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
+@jit(inline="always", **HOT)
+def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, hist):
+    """The 3D pair loop; ``record``, ``rot`` (rotational DOF) and ``hist`` (tangential springs) are
+    loop invariants, passed as constants by :func:`_pairs_3d_frictional` so that LLVM drops their
+    branches from the common case (≈ 5 % of R3's pair loop)."""
     U = box.geo[1]
-    rot = ps.om.shape[1] > 0
-    hd = nl.hist.shape[1]
+    hd = 3 if hist else 0
     lx, ly, lz = box.L[0], box.L[1], box.L[2]
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
@@ -221,10 +223,24 @@ def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     return ovmax
 
 
+@jit(**HOT)
+def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
+    return _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, ps.om.shape[1] > 0,
+                          nl.hist.shape[1] > 0)
+
+
+@jit(**HOT)
+def _pairs_3d_frictional(c, ps, nl, box, model, par, fb, tb, off, dt):
+    """:func:`_pairs_3d` for spinning grains with tangential springs, forces not recorded (most steps)."""
+    return _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, False, True, True)
+
+
 @jit()
 def _pair_chunk(c, ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax):
     if ps.x.shape[1] == 2:
         ovmax[c] = _pairs_2d(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt, record)
+    elif not record and ps.om.shape[1] > 0 and nl.hist.shape[1] > 0:
+        ovmax[c] = _pairs_3d_frictional(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt)
     else:
         ovmax[c] = _pairs_3d(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt, record)
 
