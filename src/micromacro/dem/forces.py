@@ -14,6 +14,7 @@ from numba import prange
 
 from micromacro.dem.contacts import as_tuples, law_2d, law_3d
 from micromacro.dem.flags import HOT
+from micromacro.dem.integrate import dashpot_velocities
 from micromacro.kernels import N_CHUNKS, jit
 
 
@@ -26,7 +27,7 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
     ovmax = -np.inf
-    vel, spin = (ps.vd, ps.omd) if ps.vd.shape[0] > 0 else (ps.v, ps.om)  # the dashpots' velocities
+    vel, spin = dashpot_velocities(ps)
     for i_ in range(nl.chunk[c], nl.chunk[c + 1]):
         i = np.uint64(i_)
         xi = ps.x[i, 0]
@@ -100,12 +101,11 @@ def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, his
     loop invariants, passed as constants by :func:`_pairs_3d_frictional` so that LLVM drops their
     branches from the common case (≈ 5 % of R3's pair loop)."""
     U = box.geo[1]
-    hd = 3 if hist else 0
     lx, ly, lz = box.L[0], box.L[1], box.L[2]
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
     ovmax = -np.inf
-    vel, spin = (ps.vd, ps.omd) if ps.vd.shape[0] > 0 else (ps.v, ps.om)  # the dashpots' velocities
+    vel, spin = dashpot_velocities(ps)
     for i_ in range(nl.chunk[c], nl.chunk[c + 1]):
         i = np.uint64(i_)
         xi = ps.x[i, 0]
@@ -141,7 +141,7 @@ def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, his
             rs = ri + rj
             r2 = dx * dx + dy * dy + dz * dz
             if r2 >= rs * rs:
-                if hd > 0:
+                if hist:
                     nl.hist[p, 0] = 0.0
                     nl.hist[p, 1] = 0.0
                     nl.hist[p, 2] = 0.0
@@ -172,7 +172,7 @@ def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, his
                 meff = 1.0 / sm
             else:
                 meff = ps.mass[i] * ps.mass[j] / (ps.mass[i] + ps.mass[j])
-            if hd > 0:
+            if hist:
                 hx = nl.hist[p, 0]
                 hy = nl.hist[p, 1]
                 hz = nl.hist[p, 2]
@@ -182,7 +182,7 @@ def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, his
                 hz = 0.0
             fn, ftx, fty, ftz, hx, hy, hz = law_3d(nx, ny, nz, delta, dvx, dvy, dvz, wx, wy, wz, meff, hx, hy, hz,
                                                    ids, pr, dt)
-            if hd > 0:
+            if hist:
                 nl.hist[p, 0] = hx
                 nl.hist[p, 1] = hy
                 nl.hist[p, 2] = hz

@@ -41,6 +41,13 @@ FLAG_BLOWUP = 1
 FLAG_OUTSIDE = 2
 
 
+@jit(inline="always")
+def dashpot_velocities(ps):
+    """(velocities, spins) the dashpots see: ``ps.vd``, ``ps.omd`` (predicted) or, when they have
+    no rows, the half-step ``ps.v``, ``ps.om`` (LAMMPS's scheme; module docstring)."""
+    return (ps.vd, ps.omd) if ps.vd.shape[0] > 0 else (ps.v, ps.om)
+
+
 @jit(**HOT)
 def _drift_range(ps, grav, dt, w, lim2, i0, i1):
     """Kick + drift + wrap of the free grains among i0..i1-1. Returns (flag, max |disp|^2).
@@ -158,6 +165,7 @@ def move_glued(ps, ws, box, dt, off, flags, dmax):
     dim = ps.x.shape[1]
     dr = ps.om.shape[1]
     w = wgeom(box, off)
+    pred = ps.vd.shape[0] > 0
     for k in range(ws.members.shape[0]):
         i = ws.members[k]
         g = ps.group[i]
@@ -165,15 +173,14 @@ def move_glued(ps, ws, box, dt, off, flags, dmax):
         for d in range(dim):
             u = ws.vel[g, d]
             ps.v[i, d] = u
+            if pred:
+                ps.vd[i, d] = u
             ps.x[i, d] += dt * u
             ps.disp[i, d] += dt * u
             q += ps.disp[i, d] * ps.disp[i, d]
         for d in range(dr):
             ps.om[i, d] = 0.0
-        if ps.vd.shape[0] > 0:
-            for d in range(dim):
-                ps.vd[i, d] = ws.vel[g, d]
-            for d in range(dr):
+            if pred:
                 ps.omd[i, d] = 0.0
         x2 = ps.x[i, 2] if dim == 3 else 0.0
         if flags[0] == 0 and outside(ps.x[i, 0], ps.x[i, 1], x2, w, dim):
@@ -244,7 +251,7 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
     ids, pr = as_tuples(model, par)
     ovm = -np.inf
     f, tq, v, om = ps.f, ps.tq, ps.v, ps.om
-    vc, wc = (ps.vd, ps.omd) if ps.vd.shape[0] > 0 else (ps.v, ps.om)  # the dashpots' velocities
+    vc, wc = dashpot_velocities(ps)
     for k in range(nw):
         for d in range(dim):
             ws.part[c, k, d] = 0.0

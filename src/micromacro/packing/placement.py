@@ -37,13 +37,13 @@ def random_placement(rng, radius, length, periodic_y=True, max_tries=2000):
     """
     radius = np.asarray(radius, dtype=float)
     length = np.asarray(length, dtype=float)
+    if not periodic_y and length[1] < 2 * radius.max():
+        raise RuntimeError(f"random_placement: band of height {length[1]:g} m is thinner than a grain")
     order = np.argsort(-radius, kind="stable")
     x = np.zeros((len(radius), 2))
     for k, i in enumerate(order):
         placed = order[:k]
         lo = 0.0 if periodic_y else radius[i]
-        if not periodic_y and length[1] < 2 * radius[i]:
-            raise RuntimeError(f"random_placement: band of height {length[1]:g} m is thinner than a grain")
         for _ in range(max_tries):
             trial = np.array([rng.uniform(0.0, length[0]), rng.uniform(lo, length[1] - lo)])
             sep = trial - x[placed]
