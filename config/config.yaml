@@ -80,11 +80,14 @@ inertial_shear:           # scene S2: inertial shear of frictionless disks betwe
     samples: 3            # independent samples
     grains: 400           # grains per sample (~ the shear cell's)
     relax_cycles: [10, 100]   # t_c per quench cycle: 10 -> nu_RCP 0.839, 100 -> 0.843 (docs/s2.md)
-  inertial_numbers: [0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001]   # nominal I (paper: 6.2e-6 ... 0.2)
+  inertial_numbers: [0.25, 0.18, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001]   # nominal I (paper: 6.2e-6 ... 0.25; bulk I at 0.18 ~ the paper's table-1 0.19)
   strain: 4.0             # shear strain per run (paper: 4 at small I ... 50 at large I)
-  min_time: 100           # and at least 100 tau per run
+  min_time: 400           # and at least 400 tau per run (strain 100 at I = 0.25: large-I stresses fluctuate)
   samples: 400            # series samples per run
   snapshots: 40           # snapshots with contacts per run
+  continued:              # the quasistatic end: runs from the sheared end state of the run above (I = 1e-3)
+    inertial_numbers: [3.0e-4, 1.0e-4]   # its start-up transient is then short (docs/s2.md)
+    strain: 1.0           # strain per continued run
   probe:                  # stability: one parameter varied at a time from the values above
     inertial_number: 0.01 # nominal I of the probes
     strain: 2.0           # strain per probe

@@ -172,6 +172,18 @@ properties:
       min_time: {type: number, minimum: 0, default: 100, description: "least simulated time of each run (tau = d sqrt(rho/sigma_yy))"}
       samples: {type: integer, minimum: 10, default: 400, description: "cheap series samples per run"}
       snapshots: {type: integer, minimum: 2, default: 40, description: "snapshots with contacts per run"}
+      continued:
+        type: object
+        additionalProperties: false
+        description: "Runs below the sweep's lowest I that start from the sheared end state of the next higher I (shorter start-up, so the quasistatic limit is reachable)."
+        default: {}
+        properties:
+          inertial_numbers:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, maximum: 1}
+            default: []
+            description: "nominal I, each below the sweep's lowest, in decreasing order; each continues the run above it"
+          strain: {type: number, exclusiveMinimum: 0, default: 1.0, description: "shear strain of each continued run"}
       probe:
         type: object
         additionalProperties: false

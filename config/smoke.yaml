@@ -79,6 +79,9 @@ inertial_shear:           # scene S2 at a toy size
   min_time: 5             # at least 5 tau
   samples: 40             # series samples per run
   snapshots: 6            # snapshots per run
+  continued:              # below the sweep: runs from the sheared end state of the run above
+    inertial_numbers: [0.02]
+    strain: 0.25
   probe:                  # stability: one parameter varied at a time from the values above
     inertial_number: 0.1  # nominal I of the probes
     strain: 0.3           # strain per probe

@@ -1,5 +1,5 @@
 # Names shared by the rules: the runs of each scene and the study's targets.
-from micromacro.config import stage_params
+from micromacro.config import s2_runs, stage_params
 
 PS = config["plane_shear"]
 PS_VELOCITIES = [f"{v:g}" for v in PS["velocities"]]
@@ -14,7 +14,14 @@ FIGURES = [f"results/figures/{name}.png" for name in S1_FIGURES] if PS["enabled"
 TABLES = ["results/tables/s1_vs_paper.csv"] if PS["enabled"] else []
 
 IS = config["inertial_shear"]
-IS_INERTIAL = [f"{v:g}" for v in IS["inertial_numbers"]]
+IS_RUNS = s2_runs(IS)  # nominal I -> strain, and the run it continues (None: from the packing)
+IS_INERTIAL = list(IS_RUNS)
+
+
+def s2_start(wildcards):
+    """What S2 run ``wildcards.inertial`` starts from: the packing, or the run it continues."""
+    above = IS_RUNS[wildcards.inertial]["start"]
+    return "results/packings/inertial_shear.h5" if above is None else f"results/runs/inertial_shear/I{above}.h5"
 IS_REF = {"kappa": IS["contact"]["kappa"], "nc": IS["integration"]["n_c"], "e": IS["contact"]["restitution"]}
 IS_PROBES = sorted({f"k{k:g}_n{n:g}_e{e:g}" for k, n, e in
                     [(k, IS_REF["nc"], IS_REF["e"]) for k in IS["probe"]["kappas"]]

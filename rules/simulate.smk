@@ -23,12 +23,14 @@ rule plane_shear_run:
 
 rule inertial_shear_run:
     input:
-        packing="results/packings/inertial_shear.h5",
+        start=s2_start,
     output:
         run="results/runs/inertial_shear/I{inertial}.h5",
         perf="results/runs/inertial_shear/I{inertial}.perf.json",
     params:
         scene=stage_params(config, "inertial_shear", "run"),
+        strain=lambda w: IS_RUNS[w.inertial]["strain"],
+        start=lambda w: IS_RUNS[w.inertial]["start"],
     log:
         "results/logs/runs/inertial_shear/I{inertial}.log",
     benchmark:

@@ -3,7 +3,7 @@ from pathlib import Path
 
 import pytest
 
-from micromacro.config import ConfigError, load, stage_params, validate
+from micromacro.config import ConfigError, load, s2_runs, stage_params, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = [ROOT / "config" / name for name in ("config.yaml", "smoke.yaml", "paper.yaml")]
@@ -29,6 +29,10 @@ def test_defaults_filled_into_empty_config():
     ({"plane_shear": {"velocities": ["fast"]}}, "plane_shear.velocities.0"),
     ({"plane_shear": {"coarse_grain": {"kernel": "box"}}}, "plane_shear.coarse_grain.kernel"),
     ({"threads": 0}, "threads"),
+    ({"inertial_shear": {"inertial_numbers": [0.1, 0.01], "continued": {"inertial_numbers": [0.05]}}},
+     "inertial_shear.continued.inertial_numbers: each must be below"),
+    ({"inertial_shear": {"inertial_numbers": [0.1], "continued": {"inertial_numbers": [0.01, 0.03]}}},
+     "inertial_shear.continued.inertial_numbers: each must be below"),
 ])
 def test_bad_config_names_the_key(bad, key):
     with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
@@ -40,3 +44,12 @@ def test_stage_params_hold_only_what_the_stage_reads():
     packing = stage_params(config, "plane_shear", "packing")
     assert "velocities" not in packing and "duration" not in packing
     assert stage_params(config, "plane_shear", "run")["duration"] == config["plane_shear"]["duration"]
+
+
+def test_continued_runs_chain_down_from_the_sweep():
+    section = validate({"inertial_shear": {"inertial_numbers": [0.2, 0.001, 0.01], "strain": 4.0,
+                                           "continued": {"inertial_numbers": [3e-4, 1e-4], "strain": 1.5}}})["inertial_shear"]
+    runs = s2_runs(section)
+    assert runs["0.2"] == runs["0.01"] == runs["0.001"] == {"strain": 4.0, "start": None}
+    assert runs["0.0003"] == {"strain": 1.5, "start": "0.001"} and runs["0.0001"] == {"strain": 1.5, "start": "0.0003"}
+    assert "strain" not in stage_params({"inertial_shear": section}, "inertial_shear", "run")  # per run: no reruns

@@ -11,8 +11,10 @@ import sys
 from pathlib import Path
 
 import h5py
+import numpy as np
 import pytest
 
+from micromacro.io import runfile
 from micromacro.io.provenance import read
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -59,6 +61,15 @@ def test_smoke_chain_builds_every_stage(smoke_twice):
     assert refused["status"] == "refused"  # n_c = 2: dt = t_c/2, a result, not a crash
     logs = Path(smoke_twice[0]) / "results" / "logs"
     assert "particle-steps/s" in (logs / "runs" / "plane_shear" / "v1.log").read_text()
+
+
+def test_continued_run_starts_from_the_end_of_the_run_above(smoke_twice):
+    runs = Path(smoke_twice[0]) / "results" / "runs" / "inertial_shear"
+    above, continued = runfile.read_snapshots(runs / "I0.05.h5"), runfile.read_snapshots(runs / "I0.02.h5")
+    assert continued[0].t == 0.0 and np.array_equal(continued[0].x, above[-1].x)
+    with h5py.File(runs / "I0.02.h5") as h5:
+        record = read(h5)
+    assert record["params"]["start"] == "0.05" and record["params"]["strain"] == 0.25
 
 
 def test_smoke_chain_rebuilds_byte_for_byte(smoke_twice):
@@ -112,7 +123,7 @@ def test_default_study_plans_every_stage(tmp_path):
     for rule in ("inertial_shear_rcp", "inertial_shear_packing", "inertial_shear_probe", "inertial_shear_fields",
                  "inertial_shear_steady", "inertial_shear_compare", "s2_fig04_mu_I", "s2_stability"):
         assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
-    assert out.count("rule inertial_shear_run:") == 8
+    assert out.count("rule inertial_shear_run:") == 11  # 9 from the packing, 2 continued
 
 
 def test_one_target_plans_only_what_it_needs(tmp_path):

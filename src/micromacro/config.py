@@ -67,7 +67,37 @@ def validate(config):
         if err.validator == "additionalProperties":
             key = key if key != "<top level>" else "config"
         raise ConfigError(f"{key}: {err.message}")
+    _check_continued(config)
     return config
+
+
+def _check_continued(config):
+    """The continued S2 runs must chain downwards from the sweep's lowest I."""
+    section = config.get("inertial_shear")
+    if not section:
+        return
+    chain = [min(section["inertial_numbers"])] + list(section["continued"]["inertial_numbers"])
+    if any(b >= a for a, b in zip(chain, chain[1:])):
+        raise ConfigError("inertial_shear.continued.inertial_numbers: each must be below the one before it "
+                          f"and the first below the sweep's lowest I = {chain[0]:g}, got {chain[1:]}")
+
+
+def s2_runs(section):
+    """Every S2 shear run of a validated ``inertial_shear`` section, by its nominal I as the rules name it (``:g``).
+
+    Returns
+    -------
+    dict
+        name -> ``{"strain": γ, "start": None}`` for the sweep (each starts from the
+        packing), ``{"strain": γ_continued, "start": name}`` for a continued run
+        (it starts from the last snapshot of run ``name``, the next higher I).
+    """
+    runs = {f"{i:g}": {"strain": section["strain"], "start": None} for i in section["inertial_numbers"]}
+    above = f"{min(section['inertial_numbers']):g}"
+    for i in section["continued"]["inertial_numbers"]:
+        runs[f"{i:g}"] = {"strain": section["continued"]["strain"], "start": above}
+        above = f"{i:g}"
+    return runs
 
 
 def load(path=None, overrides=None):
@@ -86,7 +116,7 @@ def load(path=None, overrides=None):
 _COMMON = ("grains", "contact", "integration", "width", "height", "solid_fraction", "pressure")
 _S2 = ("grains", "contact", "integration", "pressure")
 _S2_CELL = ("width", "height", "wall_thickness")
-_S2_RUN = ("strain", "min_time", "samples", "snapshots")
+_S2_RUN = ("min_time", "samples", "snapshots")  # the strain is per run (s2_runs)
 STAGE_KEYS = {
     "plane_shear": {
         "packing": _COMMON + ("packing_time",),

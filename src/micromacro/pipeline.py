@@ -369,18 +369,25 @@ def _s2_shear(scene, packing, inertial_number, strain, cfg, logger, label, model
 
 @rule
 def inertial_shear_run(inputs, outputs, params, wildcards, log=None, threads=1):
-    """One S2 shear run at nominal I = ``wildcards['inertial']``: series and snapshots."""
+    """One S2 shear run at nominal I = ``wildcards['inertial']`` over ``params['strain']``: series and snapshots.
+
+    ``inputs['start']`` is the packing, or for a continued run (``params['start']``,
+    :func:`micromacro.config.s2_runs`) the run at the next higher I, whose last
+    snapshot it starts from: its grains on the new I's linear profile.
+    """
     logger = get_logger("inertial_shear_run", log)
     cfg = params["scene"]
     scene = _s2_scene(params)
     inertial = float(wildcards["inertial"])
-    (packing,) = runfile.read_snapshots(inputs["packing"])
+    start = runfile.read_last_snapshot(inputs["start"])
+    if params["start"] is not None:
+        logger.info("continued from the end state (t = %.4g s) of the run at I = %s", start.t, params["start"])
     checkpoint = outputs["run"] + ".ckpt.h5"
-    sim, series, snapshots, wall = _s2_shear(scene, packing, inertial, cfg["strain"], cfg, logger,
+    sim, series, snapshots, wall = _s2_shear(scene, start, inertial, params["strain"], cfg, logger,
                                              f"inertial_shear I{wildcards['inertial']}", checkpoint=checkpoint)
     record = provenance(params, inertial_number=inertial, shear_rate=scene.shear_rate(inertial), dt=sim.dt,
                         t_c=sim.t_c, steps=sim.step, particle_steps=sim.step * sim.n)
-    write_run(outputs["run"], record, packing, series, snapshots)
+    write_run(outputs["run"], record, start, series, snapshots)
     clear_checkpoint(checkpoint)
     _perf(outputs["perf"], f"inertial_shear_run I{inertial:g}", wall, sim.step, sim.n, threads)
 

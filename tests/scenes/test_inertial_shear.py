@@ -66,8 +66,9 @@ def test_eq7_is_the_principal_direction_and_mohr_coulomb_its_special_case():
 
 def _row(I, mu, nu, z_star):
     return {"I": I, "mu": mu, "mu_err": 0.002, "nu": nu, "z_star": z_star, "z_star_err": 0.01, "delta": 0.09,
-            "delta_err": 0.005, "theta_1": np.radians(143.0), "theta_c": np.radians(145.0),
-            "theta_c_err": 0.01, "mu_harmonic": mu * 1.05}
+            "delta_err": 0.005, "theta_1": np.radians(143.0), "theta_1_err": 0.02, "theta_c": np.radians(145.0),
+            "theta_c_err": 0.01, "mu_harmonic": mu * 1.05, "sin_phi_star": mu, "theta_1_eq7": np.radians(143.0),
+            "theta_1_mc": np.radians(143.5)}
 
 
 def _report(**values):
@@ -75,7 +76,7 @@ def _report(**values):
 
 
 def test_comparison_table_verdicts_and_probe_rows():
-    table = pd.DataFrame([_row(1e-3, 0.115, 0.84, 3.95), _row(0.19, 0.31, 0.77, 1.0)])
+    table = pd.DataFrame([_row(1e-3, 0.115, 0.84, 3.95), _row(0.19, 0.31, 0.77, 1.0), _row(0.26, 0.4, 0.75, 0.8)])
     fits = {"mu": _report(mu0=0.105, a=0.6, alpha=0.7), "sin_phi_star": _report(mu0=0.1, a=0.5, alpha=0.5),
             "nu": _report(nu0=0.838, b=0.2, beta=0.7),
             "z_star": dict(_report(nu0=1.0, b=0.5, beta=0.4), reliable=False, why=["nu0 = 1 sits at its bound 1"])}
@@ -90,6 +91,9 @@ def test_comparison_table_verdicts_and_probe_rows():
     assert verdict["mu0 (eq. 10 fit)"] and not verdict["alpha (eq. 10 fit)"]  # 0.7 - 0.52 > 0.1
     assert verdict["nu0 (eq. 11 fit)"] and not verdict["nu_RCP (isotropic frictionless compression at sigma_yy)"]
     assert verdict["z* at the lowest I = 0.001 (isostatic)"]
+    assert verdict["phi = atan mu at I = 0.19 (deg; paper: I = 0.19)"]  # the row nearest the paper's I, not the last
+    angles = s2.table1(table)
+    assert list(angles.loc[angles["source"] == "measured", "I"]) == [1e-3, 0.19]
     assert not verdict["z*_0 (eq. 11 form fitted to z*/4, times 4) [fit unreliable: nu0 = 1 sits at its bound 1]"]
     kappa_rows = [q for q in out["quantity"] if q.startswith("mu(kappa")]
     assert kappa_rows == ["mu(kappa = 100000) - mu(kappa = 10000) at I = 0.01"]  # softer and refused: not rows

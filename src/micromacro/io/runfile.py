@@ -80,6 +80,11 @@ def read_snapshots(path, t_min=-np.inf, t_max=np.inf):
     return out
 
 
+def read_last_snapshot(path):
+    """The last snapshot of a run file (the only one of a packing file)."""
+    return read_snapshots(path, t_min=snapshot_times(path).max())[-1]
+
+
 def read_series(path):
     """The ``/series`` of a run file as a dict of arrays."""
     with h5py.File(path, "r") as h5:

@@ -538,8 +538,13 @@ PAPER_TABLE1 = [{"I": 6.2e-6, "phi": 5.7, "phi_star": 5.7, "delta": 0.02, "theta
                 {"I": 0.19, "phi": 17.1, "phi_star": 17.7, "delta": 0.095, "theta_1_eq7": 143.3, "theta_1_mc": 143.9}]
 
 
+def nearest_row(table, inertial_number):
+    """The row of ``table`` (:func:`steady_state` rows) whose measured I is nearest ``inertial_number`` in log I."""
+    return table.iloc[int(np.argmin(np.abs(np.log(table["I"].to_numpy() / inertial_number))))]
+
+
 def table1(table):
-    """Seed 004 table 1 for the smallest and largest I of ``table`` (:func:`steady_state` rows), beside the paper's.
+    """Seed 004 table 1 at the measured I nearest each of the paper's two (:func:`nearest_row`), beside the paper's.
 
     Angles in degrees: φ = atan μ (eq. 3), φ* = asin(q/p) (eq. 4), θ₁ measured
     (major principal direction of the bulk stress), by eq. 7 and by
@@ -548,7 +553,8 @@ def table1(table):
     import pandas as pd
 
     rows = []
-    for (_, r), paper in zip(table.sort_values("I").iloc[[0, -1]].iterrows(), PAPER_TABLE1):
+    for paper in PAPER_TABLE1:
+        r = nearest_row(table, paper["I"])
         rows.append({"source": "measured", "I": r["I"], "phi": np.degrees(np.arctan(r["mu"])),
                      "phi_err": np.degrees(r["mu_err"] / (1 + r["mu"] ** 2)),
                      "phi_star": np.degrees(np.arcsin(r["sin_phi_star"])), "delta": r["delta"],
@@ -570,15 +576,16 @@ def compare_with_paper(table, fits, rcp, probes, reference):
     one standard error; NaN when not estimable, then the bound alone decides)
     and the number does not come from an unreliable fit (named in the quantity).
     Bounds: the issue's (μ₀ ± 0.01, ν₀ ± 0.005, α ± 0.1, z* ± 0.1), else
-    stated per row. Quantities the paper gives at an I this study does not
-    reach are compared at the nearest I reached (named in the quantity).
+    stated per row. Quantities the paper gives at one I are compared at the
+    measured I nearest it in log I (:func:`nearest_row`; named in the quantity),
+    the isostatic z* at the lowest I reached.
     ``reference``: the study's ``kappa``, ``n_c`` and ``restitution``, whose
     probe the other probes are compared with (:func:`_probe_rows`).
     """
     import pandas as pd
 
     t = table.sort_values("I")
-    low, high = t.iloc[0], t.iloc[-1]
+    low, high = t.iloc[0], nearest_row(t, 0.19)
     mu0, mu0_e = _fit_value(fits["mu"], "mu0")
     alpha, alpha_e = _fit_value(fits["mu"], "alpha")
     a, a_e = _fit_value(fits["mu"], "a")
@@ -606,7 +613,7 @@ def compare_with_paper(table, fits, rcp, probes, reference):
         (f"phi = atan mu at I = {high['I']:.3g} (deg; paper: I = 0.19)", 17.1, np.degrees(np.arctan(high["mu"])),
          np.degrees(high["mu_err"] / (1 + high["mu"] ** 2)), 1.5),
         (f"theta_1 at I = {high['I']:.3g} (deg; paper: eq. 7 at I = 0.19)", 143.3, np.degrees(high["theta_1"]),
-         np.nan, 3.0),
+         np.degrees(high["theta_1_err"]), 3.0),
         (f"theta_c at I = {high['I']:.3g} (deg; paper: large I)", 145.2, np.degrees(high["theta_c"]),
          np.degrees(high["theta_c_err"]), 5.0),
         (f"theta_c at I = {low['I']:.3g} (deg; paper: small I)", 136.0, np.degrees(low["theta_c"]),
