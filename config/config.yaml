@@ -90,7 +90,7 @@ inertial_shear:           # scene S2: inertial shear of frictionless disks betwe
     strain: 1.0           # strain per continued run
   probe:                  # stability: one parameter varied at a time from the values above
     inertial_number: 0.01 # nominal I of the probes
-    strain: 2.0           # strain per probe
+    strain: 8.0           # strain per probe (mu at I = 0.01 wanders by +-0.02 over strain units: long windows)
     kappas: [1.0e+2, 1.0e+3, 1.0e+4, 1.0e+5]
     n_cs: [2, 3, 5, 10, 50]           # n_c = 2 is refused by the engine (dt >= t_c/2)
     restitutions: [0.01, 0.2]
