@@ -355,8 +355,8 @@ def cost_accuracy(table_path, perf_paths, out_path):
         ax.plot(r[:, 0], np.abs(r[:, 4] - PAPER_NU["nu0"]), "s-", color="C0", label=r"$|\nu_0 - 0.8425|$")
         ax.plot(r[:, 0], r[:, 5], "s:", color="C0", mfc="none", label=r"std. error of $\nu_0$")
         for t, i_min in zip(r[:, 0], r[:, 1]):
-            ax.annotate(f"{i_min:.2g}", (t, 0), textcoords="offset points", xytext=(0, 2), fontsize=5, ha="center",
-                        xycoords=("data", "axes fraction"))
+            ax.annotate(f"{i_min:.2g}", (t, 0), textcoords="offset points", xytext=(0, 3), fontsize=5, ha="center",
+                        va="bottom", rotation=90, xycoords=("data", "axes fraction"))
     ax.axhline(0.01, color="C3", lw=0.6, ls="--")
     ax.axhline(0.005, color="C0", lw=0.6, ls="--")
     ax.set_xscale("log")
