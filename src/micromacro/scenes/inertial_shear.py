@@ -47,10 +47,11 @@ I range, the strains). The paper shears 15 000 grains in a cell 200 d wide
 (H ≈ 70 d), I from 6.2·10⁻⁶ to 0.2 over strains 4–50, about 10¹² particle-steps
 in a soft DEM (``config/paper.yaml``). The default study shears 473 grains
 (349 free, 124 in the walls; L ≈ 20 d, H ≈ 20 d) at nominal I from 10⁻³ to
-0.2 (bulk I 1.6·10⁻³ … 0.22) over a strain of 4 and at least 100 τ
-(τ = d sqrt(ρ/σ_yy)), 4.6·10⁹ particle-steps for the sweep and ≈ 7·10⁹ with the
-probes, the RCP samples (3 × 400 grains) and the packing; S2's whole part of
-``snakemake --cores 2`` took 7 min on this 2-core machine (docs/s2.md). μ₀ and ν₀
+0.25 over a strain of 4 and at least 400 τ (τ = d sqrt(ρ/σ_yy)), then at
+3·10⁻⁴ and 10⁻⁴ over a strain of 1 each, continued from the sheared end state
+of the run above (``continued``; bulk I 1.6·10⁻⁴ … 0.27): 1.4·10¹⁰
+particle-steps for the sweep; S2's whole part of ``snakemake --cores 2`` took
+≈ 1 090 s of job wall time, two jobs at once on this 2-core machine (docs/s2.md). μ₀ and ν₀
 are extrapolations of eqs. 10–11 fitted over that range.
 """
 from dataclasses import dataclass
