@@ -22,6 +22,8 @@ def s2_start(wildcards):
     """What S2 run ``wildcards.inertial`` starts from: the packing, or the run it continues."""
     above = IS_RUNS[wildcards.inertial]["start"]
     return "results/packings/inertial_shear.h5" if above is None else f"results/runs/inertial_shear/I{above}.h5"
+
+
 IS_REF = {"kappa": IS["contact"]["kappa"], "nc": IS["integration"]["n_c"], "e": IS["contact"]["restitution"]}
 IS_PROBES = sorted({f"k{k:g}_n{n:g}_e{e:g}" for k, n, e in
                     [(k, IS_REF["nc"], IS_REF["e"]) for k in IS["probe"]["kappas"]]
