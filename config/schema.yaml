@@ -184,6 +184,11 @@ properties:
             default: []
             description: "nominal I, each below the sweep's lowest, in decreasing order; each continues the run above it"
           strain: {type: number, exclusiveMinimum: 0, default: 1.0, description: "shear strain of each continued run"}
+          kappas:
+            type: array
+            items: {type: number, minimum: 10}
+            default: []
+            description: "stiffer kappa values at which the lowest continued run is repeated from its start (the rigid-limit check of z*, mu, nu at the quasistatic end)"
       probe:
         type: object
         additionalProperties: false

@@ -82,6 +82,7 @@ inertial_shear:           # scene S2 at a toy size
   continued:              # below the sweep: runs from the sheared end state of the run above
     inertial_numbers: [0.02]
     strain: 0.25
+    kappas: [3.0e+3]      # its rigid-limit repeat
   probe:                  # stability: one parameter varied at a time from the values above
     inertial_number: 0.1  # nominal I of the probes
     strain: 0.3           # strain per probe

@@ -18,9 +18,13 @@ IS_RUNS = s2_runs(IS)  # nominal I -> strain, and the run it continues (None: fr
 IS_INERTIAL = list(IS_RUNS)
 
 
-def s2_start(wildcards):
-    """What S2 run ``wildcards.inertial`` starts from: the packing, or the run it continues."""
-    above = IS_RUNS[wildcards.inertial]["start"]
+IS_LOWEST = IS_INERTIAL[-1]  # the last continued run (or the sweep's last)
+IS_RIGID = [f"{k:g}" for k in IS["continued"]["kappas"]]  # its rigid-limit repeats at stiffer kappa
+
+
+def s2_start_of(name):
+    """What S2 run ``name`` starts from: the packing, or the run it continues."""
+    above = IS_RUNS[name]["start"]
     return "results/packings/inertial_shear.h5" if above is None else f"results/runs/inertial_shear/I{above}.h5"
 
 

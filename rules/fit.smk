@@ -46,6 +46,7 @@ rule inertial_shear_compare:
         fits="results/fits/inertial_shear/fits.json",
         rcp="results/packings/inertial_shear_rcp.json",
         probes=expand("results/runs/inertial_shear/probes/{name}.json", name=IS_PROBES),
+        rigid=expand("results/runs/inertial_shear/rigid/k{kappa}.json", kappa=IS_RIGID),
     output:
         table="results/tables/s2_vs_paper.csv",
     params:

@@ -23,7 +23,7 @@ rule plane_shear_run:
 
 rule inertial_shear_run:
     input:
-        start=s2_start,
+        start=lambda w: s2_start_of(w.inertial),
     output:
         run="results/runs/inertial_shear/I{inertial}.h5",
         perf="results/runs/inertial_shear/I{inertial}.perf.json",
@@ -35,6 +35,29 @@ rule inertial_shear_run:
         "results/logs/runs/inertial_shear/I{inertial}.log",
     benchmark:
         "results/benchmarks/runs/inertial_shear/I{inertial}.tsv"
+    threads: IS["threads"]
+    resources:
+        mem_mb=4000,
+        runtime=240,
+    script:
+        "scripts/rule.py"
+
+
+rule inertial_shear_rigid:
+    input:
+        start=s2_start_of(IS_LOWEST),
+        reference=f"results/runs/inertial_shear/I{IS_LOWEST}.h5",
+    output:
+        probe="results/runs/inertial_shear/rigid/k{kappa}.json",
+        perf="results/runs/inertial_shear/rigid/k{kappa}.perf.json",
+    params:
+        scene=stage_params(config, "inertial_shear", "rigid"),
+        inertial=IS_LOWEST,
+        strain=IS_RUNS[IS_LOWEST]["strain"],
+    log:
+        "results/logs/runs/inertial_shear/rigid/k{kappa}.log",
+    benchmark:
+        "results/benchmarks/runs/inertial_shear/rigid/k{kappa}.tsv"
     threads: IS["threads"]
     resources:
         mem_mb=4000,

@@ -33,6 +33,7 @@ def test_defaults_filled_into_empty_config():
      "inertial_shear.continued.inertial_numbers: each must be below"),
     ({"inertial_shear": {"inertial_numbers": [0.1], "continued": {"inertial_numbers": [0.01, 0.03]}}},
      "inertial_shear.continued.inertial_numbers: each must be below"),
+    ({"inertial_shear": {"continued": {"kappas": [1e5]}}}, "inertial_shear.continued.kappas: the rigid-limit check"),
 ])
 def test_bad_config_names_the_key(bad, key):
     with pytest.raises(ConfigError, match=key.replace(".", r"\.")):

@@ -72,6 +72,14 @@ def test_continued_run_starts_from_the_end_of_the_run_above(smoke_twice):
     assert record["params"]["start"] == "0.05" and record["params"]["strain"] == 0.25
 
 
+def test_rigid_limit_repeat_of_the_lowest_run_enters_the_comparison(smoke_twice):
+    results = Path(smoke_twice[0]) / "results"
+    rigid = json.loads((results / "runs" / "inertial_shear" / "rigid" / "k3000.json").read_text())
+    assert rigid["kappa"] == 3000 and rigid["reference"]["kappa"] == 1000 and rigid["inertial_number"] == 0.02
+    rows = (results / "tables" / "s2_vs_paper.csv").read_text()
+    assert "z_star(kappa = 3000) - z_star(kappa = 1000) at I = 0.02" in rows
+
+
 def test_smoke_chain_rebuilds_byte_for_byte(smoke_twice):
     first, second = artifacts(smoke_twice[0]), artifacts(smoke_twice[1])
     assert first == second

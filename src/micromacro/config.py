@@ -72,7 +72,7 @@ def validate(config):
 
 
 def _check_continued(config):
-    """The continued S2 runs must chain downwards from the sweep's lowest I."""
+    """The continued S2 runs must chain downwards from the sweep's lowest I; their κ check needs one."""
     section = config.get("inertial_shear")
     if not section:
         return
@@ -80,6 +80,9 @@ def _check_continued(config):
     if any(b >= a for a, b in zip(chain, chain[1:])):
         raise ConfigError("inertial_shear.continued.inertial_numbers: each must be below the one before it "
                           f"and the first below the sweep's lowest I = {chain[0]:g}, got {chain[1:]}")
+    if section["continued"]["kappas"] and len(chain) == 1:
+        raise ConfigError("inertial_shear.continued.kappas: the rigid-limit check repeats the lowest continued run; "
+                          "list at least one in inertial_shear.continued.inertial_numbers")
 
 
 def s2_runs(section):
@@ -133,6 +136,7 @@ STAGE_KEYS = {
         "packing": _S2 + _S2_CELL + ("compression",),
         "run": _S2 + _S2_CELL + _S2_RUN,
         "probe": _S2 + _S2_CELL + _S2_RUN + ("probe", "coarse_grain"),
+        "rigid": _S2 + _S2_CELL + _S2_RUN + ("coarse_grain",),
         "fields": ("grains", "coarse_grain"),
         "steady": ("grains", "pressure", "coarse_grain"),
         "compare": ("contact", "integration"),

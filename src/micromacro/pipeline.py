@@ -428,6 +428,35 @@ def inertial_shear_probe(inputs, outputs, params, wildcards, log=None, threads=1
 
 
 @rule
+def inertial_shear_rigid(inputs, outputs, params, wildcards, log=None, threads=1):
+    """Rigid-limit check at the quasistatic end: the lowest continued run repeated at κ = ``wildcards['kappa']``.
+
+    The repeat starts from the same state and shears the same strain at the same I
+    as ``inputs['reference']`` (the study's run at its κ), and both are summarised
+    alike (:func:`micromacro.scenes.inertial_shear.probe_summary`), so the two differ
+    in κ only.
+    """
+    from .scenes import inertial_shear as s2
+
+    logger = get_logger("inertial_shear_rigid", log)
+    cfg = params["scene"]
+    kappa, inertial = float(wildcards["kappa"]), float(params["inertial"])
+    label = f"rigid-limit repeat of I{params['inertial']} at kappa {wildcards['kappa']}"
+    scene = _s2_scene(params, kappa=kappa)
+    start = runfile.read_last_snapshot(inputs["start"])
+    sim, series, snapshots, wall = _s2_shear(scene, start, inertial, params["strain"], cfg, logger, label)
+    steady_from, blocks = cfg["coarse_grain"]["steady_from"], cfg["coarse_grain"]["blocks"]
+    summary = s2.probe_summary(series, snapshots, steady_from, blocks)
+    reference = s2.probe_summary(runfile.read_series(inputs["reference"]), runfile.read_snapshots(inputs["reference"]),
+                                 steady_from, blocks)
+    logger.info("kappa %g: %s; at the study's kappa %g: %s", kappa, summary, cfg["contact"]["kappa"], reference)
+    write_json(outputs["probe"], {"provenance": provenance(params), "inertial_number": inertial, "kappa": kappa,
+                                  "steps": sim.step, **summary,
+                                  "reference": {"kappa": cfg["contact"]["kappa"], **reference}})
+    _perf(outputs["perf"], label, wall, sim.step, sim.n, threads)
+
+
+@rule
 def inertial_shear_fields(inputs, outputs, params, wildcards, log=None, threads=1):
     """Time-averaged profile across the gap over the steady window: the coarse-graining of S1."""
     plane_shear_fields(inputs, outputs, params, wildcards, log, threads)
@@ -487,11 +516,14 @@ def inertial_shear_compare(inputs, outputs, params, wildcards, log=None, threads
         fits = json.load(fh)["fits"]
     with open(inputs["rcp"]) as fh:
         rcp = json.load(fh)
-    probes = []
+    probes, rigid = [], []
     for path in inputs["probes"]:
         with open(path) as fh:
             probes.append(json.load(fh))
-    table = s2.compare_with_paper(pd.read_csv(inputs["table"]), fits, rcp, probes, _s2_reference(params))
+    for path in inputs.get("rigid", []):
+        with open(path) as fh:
+            rigid.append(json.load(fh))
+    table = s2.compare_with_paper(pd.read_csv(inputs["table"]), fits, rcp, probes, _s2_reference(params), rigid)
     with atomic_path(outputs["table"]) as tmp:
         table.to_csv(tmp, index=False, float_format="%.6g")
 

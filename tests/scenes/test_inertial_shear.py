@@ -85,7 +85,10 @@ def test_comparison_table_verdicts_and_probe_rows():
            "mu": 0.12, "mu_err": 0.003, "nu": 0.836, "nu_err": 0.0005, "z_star": 3.1, "z_star_err": 0.02}
     probes = [ref, dict(ref, kappa=1e5, mu=0.125), dict(ref, kappa=1e2, mu=0.2, nu=0.86),
               dict(ref, n_c=2, status="refused"), dict(ref, restitution=0.2, mu=0.16)]
-    out = s2.compare_with_paper(table, fits, rcp, probes, {"kappa": 1e4, "n_c": 25, "restitution": 0.05})
+    rigid = [{"inertial_number": 1e-4, "kappa": 1e5, "mu": 0.1, "mu_err": 0.003, "nu": 0.845, "nu_err": 0.001,
+              "z_star": 3.7, "z_star_err": 0.02, "reference": {"kappa": 1e4, "mu": 0.1, "mu_err": 0.003, "nu": 0.845,
+                                                               "nu_err": 0.001, "z_star": 3.92, "z_star_err": 0.01}}]
+    out = s2.compare_with_paper(table, fits, rcp, probes, {"kappa": 1e4, "n_c": 25, "restitution": 0.05}, rigid)
     assert list(out.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok"]
     verdict = dict(zip(out["quantity"], out["ok"]))
     assert verdict["mu0 (eq. 10 fit)"] and not verdict["alpha (eq. 10 fit)"]  # 0.7 - 0.52 > 0.1
@@ -95,10 +98,12 @@ def test_comparison_table_verdicts_and_probe_rows():
     angles = s2.table1(table)
     assert list(angles.loc[angles["source"] == "measured", "I"]) == [1e-3, 0.19]
     assert not verdict["z*_0 (eq. 11 form fitted to z*/4, times 4) [fit unreliable: nu0 = 1 sits at its bound 1]"]
-    kappa_rows = [q for q in out["quantity"] if q.startswith("mu(kappa")]
+    kappa_rows = [q for q in out["quantity"] if q.startswith("mu(kappa") and q.endswith("I = 0.01")]
     assert kappa_rows == ["mu(kappa = 100000) - mu(kappa = 10000) at I = 0.01"]  # softer and refused: not rows
     assert verdict[kappa_rows[0]]
     assert not verdict["mu(restitution = 0.2) - mu(restitution = 0.05) at I = 0.01"]  # 0.04 > max(0.01, 2 sigma)
+    assert verdict["mu(kappa = 100000) - mu(kappa = 10000) at I = 0.0001"]  # the rigid-limit repeat, its own reference
+    assert not verdict["z_star(kappa = 100000) - z_star(kappa = 10000) at I = 0.0001"]  # 0.22 > 0.1
 
 
 @pytest.fixture(scope="module")

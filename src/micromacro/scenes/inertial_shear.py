@@ -570,7 +570,7 @@ def _fit_value(report, name):
     return p["value"], p["stderr"] if p["stderr"] is not None else np.nan
 
 
-def compare_with_paper(table, fits, rcp, probes, reference):
+def compare_with_paper(table, fits, rcp, probes, reference, rigid=()):
     """Rows ``quantity, paper, measured, uncertainty, bound, ok`` for every number seed 004 reports for disks.
 
     ``ok`` when |measured − paper| ≤ max(bound, 2 · uncertainty) (uncertainty:
@@ -581,7 +581,9 @@ def compare_with_paper(table, fits, rcp, probes, reference):
     measured I nearest it in log I (:func:`nearest_row`; named in the quantity),
     the isostatic z* at the lowest I reached.
     ``reference``: the study's ``kappa``, ``n_c`` and ``restitution``, whose
-    probe the other probes are compared with (:func:`_probe_rows`).
+    probe the other probes are compared with (:func:`_probe_rows`); ``rigid``:
+    the ``inertial_shear_rigid`` records (the lowest continued run repeated at a
+    stiffer κ, each with its own reference), compared the same way.
     """
     import pandas as pd
 
@@ -623,6 +625,10 @@ def compare_with_paper(table, fits, rcp, probes, reference):
          0.15),
     ]
     rows += _probe_rows(probes, reference)
+    for r in rigid:
+        common = {"status": "ok", "n_c": reference["n_c"], "restitution": reference["restitution"],
+                  "inertial_number": r["inertial_number"]}
+        rows += _probe_rows([{**r["reference"], **common}, {**r, **common}], reference)
     out = pd.DataFrame(rows, columns=["quantity", "paper", "measured", "uncertainty", "bound"])
     tol = np.maximum(out["bound"], 2 * out["uncertainty"].fillna(0.0))
     out["ok"] = (np.abs(out["measured"] - out["paper"]) <= tol) & ~out["quantity"].str.contains("fit unreliable")
