@@ -420,7 +420,8 @@ def inertial_shear_probe(inputs, outputs, params, wildcards, log=None, threads=1
                       step=exc.step)
         wall, steps, n = 0.0, exc.step, packing.n
     else:
-        summary = s2.probe_summary(series, snapshots, cfg["coarse_grain"]["steady_from"], cfg["coarse_grain"]["blocks"])
+        summary = s2.probe_summary(series, snapshots, scene, cfg["coarse_grain"]["steady_from"],
+                                   cfg["coarse_grain"]["blocks"])
         record.update(status="ok", dt_over_tc=sim.dt / sim.t_c, steps=sim.step, **summary)
         steps, n = sim.step, sim.n
     write_json(outputs["probe"], {"provenance": provenance(params), **record})
@@ -446,9 +447,9 @@ def inertial_shear_rigid(inputs, outputs, params, wildcards, log=None, threads=1
     start = runfile.read_last_snapshot(inputs["start"])
     sim, series, snapshots, wall = _s2_shear(scene, start, inertial, params["strain"], cfg, logger, label)
     steady_from, blocks = cfg["coarse_grain"]["steady_from"], cfg["coarse_grain"]["blocks"]
-    summary = s2.probe_summary(series, snapshots, steady_from, blocks)
+    summary = s2.probe_summary(series, snapshots, scene, steady_from, blocks)
     reference = s2.probe_summary(runfile.read_series(inputs["reference"]), runfile.read_snapshots(inputs["reference"]),
-                                 steady_from, blocks)
+                                 scene, steady_from, blocks)
     logger.info("kappa %g: %s; at the study's kappa %g: %s", kappa, summary, cfg["contact"]["kappa"], reference)
     write_json(outputs["probe"], {"provenance": provenance(params), "inertial_number": inertial, "kappa": kappa,
                                   "steps": sim.step, **summary,

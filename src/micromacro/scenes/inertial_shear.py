@@ -515,20 +515,22 @@ def steady_state(snapshots, profile, scene, n_blocks):
     return row
 
 
-def probe_summary(series, snapshots, steady_from, n_blocks):
+def probe_summary(series, snapshots, scene, steady_from, n_blocks):
     """Steady μ, ν, z* of a stability probe from its series and snapshots.
 
     ``mu`` = ⟨σ_xy⟩/⟨σ_yy⟩ at the top wall over the steady window
     (t ≥ ``steady_from`` · t_end); ``nu``: solid fraction between the walls
     (:func:`micromacro.packing.solid_fraction`) and ``z_star`` (:func:`microstructure`)
-    of the window's snapshots; standard errors from ``n_blocks`` blocks (:func:`block_stats`).
+    of the bulk grains (:func:`bulk_band`, as in :func:`steady_state`) of the
+    window's snapshots; standard errors from ``n_blocks`` blocks (:func:`block_stats`).
     """
     t = np.asarray(series["t"])
     window = t >= steady_from * t[-1]
     stress = np.column_stack([np.asarray(series["sigma_xy"])[window], np.asarray(series["sigma_yy"])[window]])
     mu, mu_err = block_stats(stress, lambda m: m[0] / m[1], n_blocks)
     snaps = [s for s in snapshots if s.t >= steady_from * t[-1]]
-    state = [[packing.solid_fraction(s), microstructure(s)["z_star"]] for s in snaps]
+    state = [[packing.solid_fraction(s), microstructure(bulk_only(s, bulk_band(s, scene.wall_thickness, scene.d)))["z_star"]]
+             for s in snaps]
     (nu, z), (nu_err, z_err) = block_stats(state, lambda v: v, n_blocks)
     return {"mu": float(mu), "mu_err": float(mu_err), "nu": float(nu), "nu_err": float(nu_err), "z_star": float(z),
             "z_star_err": float(z_err)}
