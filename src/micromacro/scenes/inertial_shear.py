@@ -20,8 +20,8 @@ Model choices, and why:
   rigid limit, k_n = κ σ_yy with κ = 10⁴ (overlaps ~ 10⁻⁴ d). The stability
   probes (``inertial_shear_probe``) at one I chart μ, ν and z* at κ = 10², 10³,
   10⁴ and 10⁵: μ and ν no longer change beyond their errors from κ = 10⁴ on;
-  z* at finite I still does (it counts collisions of duration t_c ∝ κ^(−1/2)),
-  see docs/s2.md.
+  z* at I = 0.01 still does (it counts collisions of duration t_c ∝ κ^(−1/2)),
+  at the quasistatic end it no longer does (``continued.kappas``), see docs/s2.md.
 - Restitution e → 0 (the paper's e = 0) realised by the linear dashpot of
   restitution e = 0.05: damping ratio β = −ln e / sqrt(π² + ln² e) = 0.69 of
   critical, the same for every pair (a critical dashpot, β = 1, has no finite
