@@ -16,8 +16,6 @@ TABLES = ["results/tables/s1_vs_paper.csv"] if PS["enabled"] else []
 IS = config["inertial_shear"]
 IS_RUNS = s2_runs(IS)  # nominal I -> strain, and the run it continues (None: from the packing)
 IS_INERTIAL = list(IS_RUNS)
-
-
 IS_LOWEST = IS_INERTIAL[-1]  # the last continued run (or the sweep's last)
 IS_RIGID = [f"{k:g}" for k in IS["continued"]["kappas"]]  # its rigid-limit repeats at stiffer kappa
 

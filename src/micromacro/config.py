@@ -73,9 +73,7 @@ def validate(config):
 
 def _check_continued(config):
     """The continued S2 runs must chain downwards from the sweep's lowest I; their κ check needs one."""
-    section = config.get("inertial_shear")
-    if not section:
-        return
+    section = config["inertial_shear"]  # always there once validated (its default is {})
     chain = [min(section["inertial_numbers"])] + list(section["continued"]["inertial_numbers"])
     if any(b >= a for a, b in zip(chain, chain[1:])):
         raise ConfigError("inertial_shear.continued.inertial_numbers: each must be below the one before it "

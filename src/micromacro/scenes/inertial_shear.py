@@ -529,8 +529,8 @@ def probe_summary(series, snapshots, scene, steady_from, n_blocks):
     stress = np.column_stack([np.asarray(series["sigma_xy"])[window], np.asarray(series["sigma_yy"])[window]])
     mu, mu_err = block_stats(stress, lambda m: m[0] / m[1], n_blocks)
     snaps = [s for s in snapshots if s.t >= steady_from * t[-1]]
-    state = [[packing.solid_fraction(s), microstructure(bulk_only(s, bulk_band(s, scene.wall_thickness, scene.d)))["z_star"]]
-             for s in snaps]
+    bulk = [bulk_only(s, bulk_band(s, scene.wall_thickness, scene.d)) for s in snaps]
+    state = [[packing.solid_fraction(s), microstructure(b)["z_star"]] for s, b in zip(snaps, bulk)]
     (nu, z), (nu_err, z_err) = block_stats(state, lambda v: v, n_blocks)
     return {"mu": float(mu), "mu_err": float(mu_err), "nu": float(nu), "nu_err": float(nu_err), "z_star": float(z),
             "z_star_err": float(z_err)}
