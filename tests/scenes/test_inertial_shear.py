@@ -67,7 +67,7 @@ def test_eq7_is_the_principal_direction_and_mohr_coulomb_its_special_case():
 def _row(I, mu, nu, z_star):
     return {"I": I, "mu": mu, "mu_err": 0.002, "nu": nu, "z_star": z_star, "z_star_err": 0.01, "delta": 0.09,
             "delta_err": 0.005, "theta_1": np.radians(143.0), "theta_1_err": 0.02, "theta_c": np.radians(145.0),
-            "theta_c_err": 0.01, "mu_harmonic": mu * 1.05, "sin_phi_star": mu, "theta_1_eq7": np.radians(143.0),
+            "theta_c_err": 0.01, "mu_harmonic": mu * 1.05, "mu_harmonic_err": 0.1, "sin_phi_star": mu, "theta_1_eq7": np.radians(143.0),
             "theta_1_mc": np.radians(143.5)}
 
 
@@ -89,19 +89,24 @@ def test_comparison_table_verdicts_and_probe_rows():
               "z_star": 3.7, "z_star_err": 0.02, "reference": {"kappa": 1e4, "mu": 0.1, "mu_err": 0.003, "nu": 0.845,
                                                                "nu_err": 0.001, "z_star": 3.92, "z_star_err": 0.01}}]
     out = s2.compare_with_paper(table, fits, rcp, probes, {"kappa": 1e4, "n_c": 25, "restitution": 0.05}, rigid)
-    assert list(out.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok"]
+    assert list(out.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok", "verdict"]
+    assert (out["ok"] == (out["verdict"] == "agree")).all()
     verdict = dict(zip(out["quantity"], out["ok"]))
+    decided = dict(zip(out["quantity"], out["verdict"]))
+    assert decided["|mu - mu_harmonic|/mu, worst I = 0.001 (eq. 15 holds)"] == "inconclusive"  # 0.05 ± 0.87
+    assert decided["alpha (eq. 10 fit)"] == "miss"
     assert verdict["mu0 (eq. 10 fit)"] and not verdict["alpha (eq. 10 fit)"]  # 0.7 - 0.52 > 0.1
     assert verdict["nu0 (eq. 11 fit)"] and not verdict["nu_RCP (isotropic frictionless compression at sigma_yy)"]
     assert verdict["z* at the lowest I = 0.001 (isostatic)"]
     assert verdict["phi = atan mu at I = 0.19 (deg; paper: I = 0.19)"]  # the row nearest the paper's I, not the last
     angles = s2.table1(table)
     assert list(angles.loc[angles["source"] == "measured", "I"]) == [1e-3, 0.19]
-    assert not verdict["z*_0 (eq. 11 form fitted to z*/4, times 4) [fit unreliable: nu0 = 1 sits at its bound 1]"]
+    assert decided["z*_0 (eq. 11 form fitted to z*/4, times 4) [fit unreliable: nu0 = 1 sits at its bound 1]"] \
+        == "unreliable"
     kappa_rows = [q for q in out["quantity"] if q.startswith("mu(kappa") and q.endswith("I = 0.01")]
     assert kappa_rows == ["mu(kappa = 100000) - mu(kappa = 10000) at I = 0.01"]  # softer and refused: not rows
     assert verdict[kappa_rows[0]]
-    assert not verdict["mu(restitution = 0.2) - mu(restitution = 0.05) at I = 0.01"]  # 0.04 > max(0.01, 2 sigma)
+    assert not verdict["mu(restitution = 0.2) - mu(restitution = 0.05) at I = 0.01"]  # 0.04 > 0.01
     assert verdict["mu(kappa = 100000) - mu(kappa = 10000) at I = 0.0001"]  # the rigid-limit repeat, its own reference
     assert not verdict["z_star(kappa = 100000) - z_star(kappa = 10000) at I = 0.0001"]  # 0.22 > 0.1
 

@@ -60,14 +60,6 @@ def test_plate_friction_averages_between_snapshots():
     assert np.allclose(out["mu_prime"], out["sigma_t"] / 2.0)
 
 
-def test_comparison_rows_and_verdicts():
-    row = ps._row("x", 1.0, 1.04, bound=0.05)
-    assert row["ok"] is True and row["bound"] == "0.05"
-    assert ps._row("x", 1.0, 1.2, uncertainty=0.11, bound=0.05)["ok"] is True  # statistical error wins
-    assert ps._row("x", 0.3, 0.34, bound=0.1, relative=True)["ok"] is False
-    assert ps._row("x", 6.5, 3.0)["ok"] == ""
-
-
 def test_compare_with_paper_covers_the_reference_numbers():
     n = 40
     t = np.linspace(0, 2, n)
@@ -86,13 +78,14 @@ def test_compare_with_paper_covers_the_reference_numbers():
                    "reliable": True, "why": []}
             for name, p in ps.PAPER_TABLE2.items()}
     rows = pd.DataFrame(ps.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
-    assert list(rows.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok"]
-    bounded = rows[rows["ok"] != ""]
-    failed = bounded[bounded["ok"] != True]  # noqa: E712
+    assert list(rows.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok", "verdict"]
+    decided = rows[rows["verdict"] != ""].groupby("verdict")["quantity"].apply(list).to_dict()
     # constant series: the initial values are the steady ones, and mu' never exceeds mu_e
-    assert list(failed["quantity"]) == ["Z initial (indicative 10 %)", "B_f^s initial (indicative 0.03)",
-                                        "a_c initial",
-                                        "fraction of T+A snapshots with mu' > mu_e (indicative 0.5)"]
+    assert decided["miss"] == ["Z initial (indicative 10 %)", "B_f^s initial (indicative 0.03)", "a_c initial",
+                               "fraction of T+A snapshots with mu' > mu_e (indicative 0.5)"]
+    # within their bounds, but a single snapshot or a fit without standard errors has no uncertainty
+    assert decided["inconclusive"] == ["a_n initial", "a_t initial"] + [
+        q for q in rows["quantity"] if q.startswith("table 2")]
     scaled = rows.set_index("quantity").loc["t_T x (96 d/H)^2 (s)", "measured"]
     assert scaled == pytest.approx(0.4 * 16)
     # one equivalent-shear-rate row per velocity, and their mean
@@ -104,7 +97,7 @@ def test_compare_with_paper_covers_the_reference_numbers():
     fits["mu_e"] = dict(fits["mu_e"], reliable=False, why=["5 points for 3 free parameters"])
     rows = pd.DataFrame(ps.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
     table2 = rows[rows["quantity"].str.startswith("table 2 mu_e")]
-    assert len(table2) == 3 and not table2["ok"].any()
+    assert len(table2) == 3 and not table2["ok"].any() and (table2["verdict"] == "unreliable").all()
     assert table2["quantity"].str.contains("fit unreliable: 5 points").all()
 
 

@@ -59,6 +59,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import packing
+from ..analysis import comparison_row, comparison_table
 from ..dem import Box, ContactModel, Particles, Simulation
 from ..cg.average import block_stats
 from ..fits.report import unreliable_note
@@ -573,11 +574,11 @@ def _fit_value(report, name):
 
 
 def compare_with_paper(table, fits, rcp, probes, reference, rigid=()):
-    """Rows ``quantity, paper, measured, uncertainty, bound, ok`` for every number seed 004 reports for disks.
+    """Rows of ``s2_vs_paper.csv`` (:func:`micromacro.analysis.comparison_table`) for every number seed 004
+    reports for disks, each decided by :func:`micromacro.analysis.verdict` (uncertainty: one standard error;
+    NaN when not estimable, which cannot agree; a number from an unreliable fit is ``unreliable``, and the
+    reason is named in the quantity).
 
-    ``ok`` when |measured − paper| ≤ max(bound, 2 · uncertainty) (uncertainty:
-    one standard error; NaN when not estimable, then the bound alone decides)
-    and the number does not come from an unreliable fit (named in the quantity).
     Bounds: the issue's (μ₀ ± 0.01, ν₀ ± 0.005, α ± 0.1, z* ± 0.1), else
     stated per row. Quantities the paper gives at one I are compared at the
     measured I nearest it in log I (:func:`nearest_row`; named in the quantity),
@@ -587,54 +588,49 @@ def compare_with_paper(table, fits, rcp, probes, reference, rigid=()):
     the ``inertial_shear_rigid`` records (the lowest continued run repeated at a
     stiffer κ, each with its own reference), compared the same way.
     """
-    import pandas as pd
-
     t = table.sort_values("I")
     low, high = t.iloc[0], nearest_row(t, 0.19)
-    mu0, mu0_e = _fit_value(fits["mu"], "mu0")
-    alpha, alpha_e = _fit_value(fits["mu"], "alpha")
-    a, a_e = _fit_value(fits["mu"], "a")
-    sp0, sp0_e = _fit_value(fits["sin_phi_star"], "mu0")
-    nu0, nu0_e = _fit_value(fits["nu"], "nu0")
-    beta, beta_e = _fit_value(fits["nu"], "beta")
-    b, b_e = _fit_value(fits["nu"], "b")
-    z0, z0_e = _fit_value(fits["z_star"], "nu0")
     rcp_e = rcp["nu_p_err"] if rcp["nu_p_err"] is not None else np.nan
+    nu0, nu0_e = _fit_value(fits["nu"], "nu0")
+
+    def fitted(label, law, name, paper, bound, scale=1.0):
+        value, err = _fit_value(fits[law], name)
+        return comparison_row(label + unreliable_note(fits[law]), paper, scale * value, scale * err, bound,
+                              unreliable=not fits[law]["reliable"])
+
     harmonic = np.abs(t["mu"] - t["mu_harmonic"]) / t["mu"]
     worst = harmonic.idxmax()
     rows = [
-        ("mu0 (eq. 10 fit)" + unreliable_note(fits["mu"]), 0.100, mu0, mu0_e, 0.01),
-        ("alpha (eq. 10 fit)" + unreliable_note(fits["mu"]), 0.52, alpha, alpha_e, 0.1),
-        ("a (eq. 10 fit)" + unreliable_note(fits["mu"]), 0.54, a, a_e, 0.15),
-        ("sin phi*_0 (eq. 10 law fitted to sin phi*)" + unreliable_note(fits["sin_phi_star"]), 0.099, sp0, sp0_e, 0.01),
-        ("nu0 (eq. 11 fit)" + unreliable_note(fits["nu"]), 0.8425, nu0, nu0_e, 0.005),
-        ("b (eq. 11 fit)" + unreliable_note(fits["nu"]), 0.19, b, b_e, 0.05),
-        ("beta (eq. 11 fit)" + unreliable_note(fits["nu"]), 0.71, beta, beta_e, 0.15),
-        ("nu_RCP (isotropic frictionless compression at sigma_yy)", 0.8425, rcp["nu_p"], rcp_e, 0.005),
-        ("nu0 - nu_RCP (no dilatancy)", 0.0, nu0 - rcp["nu_p"], np.hypot(nu0_e, rcp_e), 0.005),
-        (f"z* at the lowest I = {low['I']:.3g} (isostatic)", 4.0, low["z_star"], low["z_star_err"], 0.1),
-        ("z*_0 (eq. 11 form fitted to z*/4, times 4)" + unreliable_note(fits["z_star"]), 4.0, 4 * z0, 4 * z0_e, 0.1),
-        (f"Delta at I = {high['I']:.3g} (paper: I = 0.19)", 0.095, high["delta"], high["delta_err"], 0.03),
-        (f"phi = atan mu at I = {high['I']:.3g} (deg; paper: I = 0.19)", 17.1, np.degrees(np.arctan(high["mu"])),
-         np.degrees(high["mu_err"] / (1 + high["mu"] ** 2)), 1.5),
-        (f"theta_1 at I = {high['I']:.3g} (deg; paper: eq. 7 at I = 0.19)", 143.3, np.degrees(high["theta_1"]),
-         np.degrees(high["theta_1_err"]), 3.0),
-        (f"theta_c at I = {high['I']:.3g} (deg; paper: large I)", 145.2, np.degrees(high["theta_c"]),
-         np.degrees(high["theta_c_err"]), 5.0),
-        (f"theta_c at I = {low['I']:.3g} (deg; paper: small I)", 136.0, np.degrees(low["theta_c"]),
-         np.degrees(low["theta_c_err"]), 5.0),
-        (f"|mu - mu_harmonic|/mu, worst I = {t.loc[worst, 'I']:.3g} (eq. 15 holds)", 0.0, harmonic[worst], np.nan,
-         0.15),
+        fitted("mu0 (eq. 10 fit)", "mu", "mu0", 0.100, 0.01),
+        fitted("alpha (eq. 10 fit)", "mu", "alpha", 0.52, 0.1),
+        fitted("a (eq. 10 fit)", "mu", "a", 0.54, 0.15),
+        fitted("sin phi*_0 (eq. 10 law fitted to sin phi*)", "sin_phi_star", "mu0", 0.099, 0.01),
+        fitted("nu0 (eq. 11 fit)", "nu", "nu0", 0.8425, 0.005),
+        fitted("b (eq. 11 fit)", "nu", "b", 0.19, 0.05),
+        fitted("beta (eq. 11 fit)", "nu", "beta", 0.71, 0.15),
+        comparison_row("nu_RCP (isotropic frictionless compression at sigma_yy)", 0.8425, rcp["nu_p"], rcp_e, 0.005),
+        comparison_row("nu0 - nu_RCP (no dilatancy)", 0.0, nu0 - rcp["nu_p"], np.hypot(nu0_e, rcp_e), 0.005),
+        comparison_row(f"z* at the lowest I = {low['I']:.3g} (isostatic)", 4.0, low["z_star"], low["z_star_err"], 0.1),
+        fitted("z*_0 (eq. 11 form fitted to z*/4, times 4)", "z_star", "nu0", 4.0, 0.1, scale=4.0),
+        comparison_row(f"Delta at I = {high['I']:.3g} (paper: I = 0.19)", 0.095, high["delta"], high["delta_err"], 0.03),
+        comparison_row(f"phi = atan mu at I = {high['I']:.3g} (deg; paper: I = 0.19)", 17.1,
+                       np.degrees(np.arctan(high["mu"])), np.degrees(high["mu_err"] / (1 + high["mu"] ** 2)), 1.5),
+        comparison_row(f"theta_1 at I = {high['I']:.3g} (deg; paper: eq. 7 at I = 0.19)", 143.3,
+                       np.degrees(high["theta_1"]), np.degrees(high["theta_1_err"]), 3.0),
+        comparison_row(f"theta_c at I = {high['I']:.3g} (deg; paper: large I)", 145.2, np.degrees(high["theta_c"]),
+                       np.degrees(high["theta_c_err"]), 5.0),
+        comparison_row(f"theta_c at I = {low['I']:.3g} (deg; paper: small I)", 136.0, np.degrees(low["theta_c"]),
+                       np.degrees(low["theta_c_err"]), 5.0),
+        comparison_row(f"|mu - mu_harmonic|/mu, worst I = {t.loc[worst, 'I']:.3g} (eq. 15 holds)", 0.0,
+                       harmonic[worst], np.hypot(t.loc[worst, "mu_err"], t.loc[worst, "mu_harmonic_err"])
+                       / t.loc[worst, "mu"], 0.15),
     ]
     rows += _probe_rows(probes, reference)
     for r in rigid:
         common = {"status": "ok", "n_c": reference["n_c"], "restitution": reference["restitution"],
                   "inertial_number": r["inertial_number"]}
         rows += _probe_rows([{**r["reference"], **common}, {**r, **common}], reference)
-    out = pd.DataFrame(rows, columns=["quantity", "paper", "measured", "uncertainty", "bound"])
-    tol = np.maximum(out["bound"], 2 * out["uncertainty"].fillna(0.0))
-    out["ok"] = (np.abs(out["measured"] - out["paper"]) <= tol) & ~out["quantity"].str.contains("fit unreliable")
-    return out
+    return comparison_table(rows)
 
 
 def _probe_rows(probes, reference):
@@ -654,8 +650,9 @@ def _probe_rows(probes, reference):
             continue
         key = varied[0]
         for name, bound in (("mu", 0.01), ("nu", 0.005), ("z_star", 0.1)):  # the issue's bounds on mu0, nu0, z*
-            rows.append((f"{name}({key} = {p[key]:g}) - {name}({key} = {ref[key]:g}) at I = {p['inertial_number']:g}",
-                         0.0, p[name] - ref[name], np.hypot(p[name + "_err"], ref[name + "_err"]), bound))
+            rows.append(comparison_row(
+                f"{name}({key} = {p[key]:g}) - {name}({key} = {ref[key]:g}) at I = {p['inertial_number']:g}",
+                0.0, p[name] - ref[name], np.hypot(p[name + "_err"], ref[name + "_err"]), bound))
     return rows
 
 

@@ -45,6 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import packing
+from ..analysis import comparison_row
 from ..dem import ContactModel
 from ..cg.average import block_stats
 from ..fits.report import unreliable_note
@@ -484,19 +485,6 @@ def steady_mean(series, key, t_from):
     return float(values.mean()), float(_block_error(values))
 
 
-def _row(quantity, paper, measured, uncertainty=np.nan, bound=np.nan, relative=False):
-    """One comparison row; ``ok`` = |measured − paper| ≤ max(2·uncertainty, bound) (bound relative
-    to the paper's value when ``relative``), empty when there is no bound."""
-    tol = bound * abs(paper) if relative else bound
-    if not np.isfinite(tol):
-        ok = ""
-    else:
-        ok = bool(abs(measured - paper) <= max(2 * np.nan_to_num(uncertainty), tol))
-    bound_text = "" if not np.isfinite(bound) else (f"{100 * bound:g} %" if relative else f"{bound:g}")
-    return {"quantity": quantity, "paper": paper, "measured": measured, "uncertainty": uncertainty,
-            "bound": bound_text, "ok": ok}
-
-
 def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
     """Every number of REFERENCE §S1 beside its measurement (rows of ``s1_vs_paper.csv``).
 
@@ -519,66 +507,65 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
     Returns
     -------
     list of dict
-        ``quantity, paper, measured, uncertainty, bound, ok``. Bounds: the issue's (ε̇ᵉₓₓ ± 0.05,
-        anisotropies ± 0.05, Z and μ_e(I) ± 10 %), elsewhere an indicative one named in the
-        quantity; ``ok`` is empty where the paper gives no number to bound (stage times).
+        :func:`micromacro.analysis.comparison_row` rows (``quantity, paper, measured, uncertainty,
+        bound, ok, verdict``). Bounds: the issue's (ε̇ᵉₓₓ ± 0.05, anisotropies ± 0.05, Z and μ_e(I)
+        ± 10 %), elsewhere an indicative one named in the quantity; not judged where the paper
+        gives no number to bound (stage times).
     """
     s = transient
     m = lambda key: steady_mean(s, key, t_from)  # noqa: E731
     scale = (PAPER_HEIGHT / height_d) ** 2
-    rows = [_row("exx_rate steady", 1.0, *m("exx_rate"), bound=0.05)]
-    rows += [_row(f"exx_rate steady at V_s = {r['V_s']:g} (run series)", 1.0, r["exx_rate"], r["exx_rate_err"], bound=0.05)
+    rows = [comparison_row("exx_rate steady", 1.0, *m("exx_rate"), bound=0.05)]
+    rows += [comparison_row(f"exx_rate steady at V_s = {r['V_s']:g} (run series)", 1.0, r["exx_rate"], r["exx_rate_err"], bound=0.05)
              for _, r in steady.iterrows()]
     mean_exx = steady["exx_rate"].mean()
-    rows.append(_row("exx_rate steady, mean over the V_s", 1.0, mean_exx,
+    rows.append(comparison_row("exx_rate steady, mean over the V_s", 1.0, mean_exx,
                      np.sqrt(np.sum(steady["exx_rate_err"] ** 2)) / len(steady), bound=0.05))
-    rows += [_row("t_T (s), T ends at DH_F = 1", 6.5, stages["t_T"]),
-             _row("t_T x (96 d/H)^2 (s)", 6.5, stages["t_T"] * scale),
-             _row("t_S (s), S starts", 27.0, stages["t_S"]),
-             _row("t_S x (96 d/H)^2 (s)", 27.0, stages["t_S"] * scale),
-             _row("stages ordered T < A < S (1 = yes)", 1.0, float(stages["ordered"]), bound=0.0)]
+    rows += [comparison_row("t_T (s), T ends at DH_F = 1", 6.5, stages["t_T"]),
+             comparison_row("t_T x (96 d/H)^2 (s)", 6.5, stages["t_T"] * scale),
+             comparison_row("t_S (s), S starts", 27.0, stages["t_S"]),
+             comparison_row("t_S x (96 d/H)^2 (s)", 27.0, stages["t_S"] * scale),
+             comparison_row("stages ordered T < A < S (1 = yes)", 1.0, float(stages["ordered"]), 0.0, bound=0.0)]
     eps, eps_err = m("eps_yy")
-    rows.append(_row("eps_yy steady (indicative bound 50 %)", 0.05, eps, eps_err, bound=0.5, relative=True))
-    rows.append(_row("Z initial (indicative 10 %)", 3.6, s["Z"][0], bound=0.1, relative=True))
-    rows.append(_row("Z steady", 2.3, *m("Z"), bound=0.1, relative=True))
-    rows.append(_row("R_c^s (indicative 0.03)", 0.37, *m("R_s"), bound=0.03))
-    rows.append(_row("B_f^s initial (indicative 0.03)", 0.68, s["B_s"][0], bound=0.03))
-    rows.append(_row("B_f^s steady (indicative 0.03)", 0.73, *m("B_s"), bound=0.03))
+    rows.append(comparison_row("eps_yy steady (indicative bound 50 %)", 0.05, eps, eps_err, bound=0.5, relative=True))
+    rows.append(comparison_row("Z initial (indicative 10 %)", 3.6, s["Z"][0], bound=0.1, relative=True))
+    rows.append(comparison_row("Z steady", 2.3, *m("Z"), bound=0.1, relative=True))
+    rows.append(comparison_row("R_c^s (indicative 0.03)", 0.37, *m("R_s"), bound=0.03))
+    rows.append(comparison_row("B_f^s initial (indicative 0.03)", 0.68, s["B_s"][0], bound=0.03))
+    rows.append(comparison_row("B_f^s steady (indicative 0.03)", 0.73, *m("B_s"), bound=0.03))
     for key, paper in (("a_c", 0.0), ("a_n", 0.237), ("a_t", 0.075)):
-        rows.append(_row(f"{key} initial", paper, s[key][0], bound=0.05))
+        rows.append(comparison_row(f"{key} initial", paper, s[key][0], bound=0.05))
     for key, paper in (("a_c", 0.32), ("a_n", 0.24), ("a_t", 0.06)):
-        rows.append(_row(f"{key} steady V_s = 0.5", paper, *m(key), bound=0.05))
+        rows.append(comparison_row(f"{key} steady V_s = 0.5", paper, *m(key), bound=0.05))
     lo, hi = steady.iloc[steady["I"].idxmin()], steady.iloc[steady["I"].idxmax()]
     for key, (p_lo, p_hi) in (("a_c", (0.34, 0.47)), ("a_n", (0.23, 0.30)), ("a_t", (0.06, 0.09))):
-        rows.append(_row(f"{key} steady at lowest I", p_lo, lo[key], lo[key + "_err"], bound=0.05))
-        rows.append(_row(f"{key} steady at highest I", p_hi, hi[key], hi[key + "_err"], bound=0.05))
+        rows.append(comparison_row(f"{key} steady at lowest I", p_lo, lo[key], lo[key + "_err"], bound=0.05))
+        rows.append(comparison_row(f"{key} steady at highest I", p_hi, hi[key], hi[key + "_err"], bound=0.05))
     transient_part = s["t"] < (stages["t_S"] if np.isfinite(stages["t_S"]) else t_from)
     above = np.mean(s["mu_prime"][transient_part][1:] > s["mu_e"][transient_part][1:])
-    rows.append(_row("fraction of T+A snapshots with mu' > mu_e (indicative 0.5)", 1.0, float(above), bound=0.5))
+    rows.append(comparison_row("fraction of T+A snapshots with mu' > mu_e (indicative 0.5)", 1.0, float(above), bound=0.5))
     mp, mp_err = m("mu_prime")
     me, me_err = m("mu_e")
     ms, ms_err = m("mu_star")
-    rows.append(_row("mu'/mu_e steady (indicative 10 %)", 1.0, mp / me, np.hypot(mp_err / me, mp * me_err / me**2),
+    rows.append(comparison_row("mu'/mu_e steady (indicative 10 %)", 1.0, mp / me, np.hypot(mp_err / me, mp * me_err / me**2),
                      bound=0.1, relative=True))
-    rows.append(_row("mu*/mu_e steady (indicative 10 %)", 1.0, ms / me, np.hypot(ms_err / me, ms * me_err / me**2),
+    rows.append(comparison_row("mu*/mu_e steady (indicative 10 %)", 1.0, ms / me, np.hypot(ms_err / me, ms * me_err / me**2),
                      bound=0.1, relative=True))
     slow = steady.iloc[(steady["V_s"] - 0.5).abs().idxmin()]
-    rows.append(_row(f"bulk I at V_s = {slow['V_s']:g} (indicative 10 %)", 0.033, slow["I"], slow.get("I_err", np.nan),
+    rows.append(comparison_row(f"bulk I at V_s = {slow['V_s']:g} (indicative 10 %)", 0.033, slow["I"], slow.get("I_err", np.nan),
                      bound=0.1, relative=True))
     mu_law = lambda i, p: p[0] + (p[1] - p[0]) / (p[2] / i + 1)  # noqa: E731 (seed 002 eq. 8)
     for _, r in steady.iterrows():
-        rows.append(_row(f"mu_e at I = {r['I']:.4f} (V_s = {r['V_s']:g}) vs table-2 curve", mu_law(r["I"], PAPER_TABLE2["mu_e"]),
+        rows.append(comparison_row(f"mu_e at I = {r['I']:.4f} (V_s = {r['V_s']:g}) vs table-2 curve", mu_law(r["I"], PAPER_TABLE2["mu_e"]),
                          r["mu_e"], r.get("mu_e_err", np.nan), bound=0.1, relative=True))
     for name, paper in PAPER_TABLE2.items():
         report = fits[name]
         params = report["params"]
         for key, value in zip(("mu_s", "mu_2", "I0"), paper):
             label = {"mu_s": "mu_s", "mu_2": "mu_g", "I0": "I_0"}[key]
-            row = _row(f"table 2 {name} {label} (indicative 10 %)" + unreliable_note(report), value,
-                       params[key]["value"], params[key].get("stderr") or np.nan, bound=0.1, relative=True)
-            if not report["reliable"]:
-                row["ok"] = False  # a number from an unreliable fit is not a reproduction, whatever its error bar
-            rows.append(row)
+            rows.append(comparison_row(f"table 2 {name} {label} (indicative 10 %)" + unreliable_note(report), value,
+                                       params[key]["value"], params[key].get("stderr") or np.nan, bound=0.1,
+                                       relative=True, unreliable=not report["reliable"]))
     return rows
 
 
