@@ -88,7 +88,7 @@ inertial_shear:           # scene S2: inertial shear of frictionless disks betwe
   continued:              # the quasistatic end: runs from the sheared end state of the run above (I = 1e-3)
     inertial_numbers: [3.0e-4, 1.0e-4]   # its start-up transient is then short (docs/s2.md)
     strain: 1.0           # strain per continued run
-    kappas: []            # rigid-limit repeats of the lowest: 3e4 and 1e5 cost 470 s and 950 s here (docs/s2.md)
+    kappas: [3.0e+4]      # rigid-limit repeat of the lowest, whose z* the isostatic row reports (470 s; 1e5: 950 s and the same z*, docs/s2.md)
   probe:                  # stability: one parameter varied at a time from the values above
     inertial_number: 0.01 # nominal I of the probes
     strain: 8.0           # strain per probe (mu at I = 0.01 wanders by +-0.02 over strain units: long windows)

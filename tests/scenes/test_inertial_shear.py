@@ -97,7 +97,11 @@ def test_comparison_table_verdicts_and_probe_rows():
     assert decided["alpha (eq. 10 fit)"] == "miss"
     assert verdict["mu0 (eq. 10 fit)"] and not verdict["alpha (eq. 10 fit)"]  # 0.7 - 0.52 > 0.1
     assert verdict["nu0 (eq. 11 fit)"] and not verdict["nu_RCP (isotropic frictionless compression at sigma_yy)"]
-    assert verdict["z* at the lowest I = 0.001 (isostatic)"]
+    # the isostatic row takes the rigid-limit repeat's z* (3.7: a miss), not the soft run's 3.95
+    assert decided["z* at the lowest I = 0.001, rigid limit (kappa = 100000 repeat; isostatic)"] == "miss"
+    no_repeat = s2.compare_with_paper(table, fits, rcp, probes, {"kappa": 1e4, "n_c": 25, "restitution": 0.05})
+    assert dict(zip(no_repeat["quantity"], no_repeat["verdict"]))[
+        "z* at the lowest I = 0.001, study's kappa (no rigid-limit repeat; isostatic)"] == "agree"
     assert verdict["phi = atan mu at I = 0.19 (deg; paper: I = 0.19)"]  # the row nearest the paper's I, not the last
     angles = s2.table1(table)
     assert list(angles.loc[angles["source"] == "measured", "I"]) == [1e-3, 0.19]

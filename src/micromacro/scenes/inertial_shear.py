@@ -610,7 +610,7 @@ def compare_with_paper(table, fits, rcp, probes, reference, rigid=()):
         fitted("beta (eq. 11 fit)", "nu", "beta", 0.71, 0.15),
         comparison_row("nu_RCP (isotropic frictionless compression at sigma_yy)", 0.8425, rcp["nu_p"], rcp_e, 0.005),
         comparison_row("nu0 - nu_RCP (no dilatancy)", 0.0, nu0 - rcp["nu_p"], np.hypot(nu0_e, rcp_e), 0.005),
-        comparison_row(f"z* at the lowest I = {low['I']:.3g} (isostatic)", 4.0, low["z_star"], low["z_star_err"], 0.1),
+        _isostatic_row(low, rigid),
         fitted("z*_0 (eq. 11 form fitted to z*/4, times 4)", "z_star", "nu0", 4.0, 0.1, scale=4.0),
         comparison_row(f"Delta at I = {high['I']:.3g} (paper: I = 0.19)", 0.095, high["delta"], high["delta_err"], 0.03),
         comparison_row(f"phi = atan mu at I = {high['I']:.3g} (deg; paper: I = 0.19)", 17.1,
@@ -631,6 +631,18 @@ def compare_with_paper(table, fits, rcp, probes, reference, rigid=()):
                   "inertial_number": r["inertial_number"]}
         rows += _probe_rows([{**r["reference"], **common}, {**r, **common}], reference)
     return comparison_table(rows)
+
+
+def _isostatic_row(lowest, rigid):
+    """z* at the lowest I against the isostatic 4 of rigid grains: from the stiffest rigid-limit repeat of
+    that run when there is one (z* of soft grains counts contacts that rigid ones would not close), else
+    from the run at the study's κ, which the quantity then says is not the rigid limit."""
+    if not rigid:
+        return comparison_row(f"z* at the lowest I = {lowest['I']:.3g}, study's kappa (no rigid-limit repeat; "
+                              "isostatic)", 4.0, lowest["z_star"], lowest["z_star_err"], 0.1)
+    stiff = max(rigid, key=lambda r: r["kappa"])
+    return comparison_row(f"z* at the lowest I = {lowest['I']:.3g}, rigid limit (kappa = {stiff['kappa']:g} "
+                          "repeat; isostatic)", 4.0, stiff["z_star"], stiff["z_star_err"], 0.1)
 
 
 def _probe_rows(probes, reference):
