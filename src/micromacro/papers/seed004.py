@@ -1,0 +1,178 @@
+"""Seed 004 (inertial shear of frictionless disks, REFERENCE §S2): its numbers for disks and the comparison
+with them.
+
+Every number of the paper that the pipeline compares with or draws lives here; the rows of
+``results/tables/s2_vs_paper.csv`` are decided by :func:`micromacro.analysis.verdict`.
+"""
+import json
+
+import numpy as np
+
+from ..analysis import comparison_row, comparison_table
+from ..fits.report import unreliable_note
+
+#: Eq. 10, μ = μ₀ + a I^α, and eq. 11, ν = ν₀ − b I^β, fitted by the paper for disks.
+MU = {"mu0": 0.100, "a": 0.54, "alpha": 0.52}
+NU = {"nu0": 0.8425, "b": 0.19, "beta": 0.71}
+#: sin φ*₀: eq. 10's law fitted to sin φ* = q/p.
+SIN_PHI_STAR0 = 0.099
+#: Random close packing of the size law (value, error).
+RCP = (0.8425, 0.0008)
+#: Isostatic coordination z* of rigid frictionless disks, and the paper's z* at its lowest I (fig. 7).
+Z_ISOSTATIC = 4.0
+Z_STAR_LOWEST = (6.2e-6, 3.993)
+#: Contact direction θ_c (deg) at small and at large I (fig. 11), with the I where the figure draws each.
+THETA_C = {"small": (1e-5, 136.0), "large": (0.19, 145.2)}
+#: Table 1 for disks (I; φ, φ*, θ₁ by eq. 7 and Mohr–Coulomb's θ₁ in degrees; Δ).
+TABLE1 = [{"I": 6.2e-6, "phi": 5.7, "phi_star": 5.7, "delta": 0.02, "theta_1_eq7": 140.7, "theta_1_mc": 137.9},
+          {"I": 0.19, "phi": 17.1, "phi_star": 17.7, "delta": 0.095, "theta_1_eq7": 143.3, "theta_1_mc": 143.9}]
+
+
+def nearest_row(table, inertial_number):
+    """The row of a steady table whose measured I is nearest ``inertial_number`` in log I."""
+    return table.iloc[int(np.argmin(np.abs(np.log(table["I"].to_numpy() / inertial_number))))]
+
+
+def table1(table):
+    """Seed 004 table 1 at the measured I nearest each of the paper's two (:func:`nearest_row`), beside the paper's.
+
+    Angles in degrees: φ = atan μ (eq. 3), φ* = asin(q/p) (eq. 4), θ₁ measured
+    (major principal direction of the bulk stress), by eq. 7 and by
+    Mohr–Coulomb (3π/4 + φ/2); Δ (eq. 5).
+    """
+    import pandas as pd
+
+    rows = []
+    for paper in TABLE1:
+        r = nearest_row(table, paper["I"])
+        rows.append({"source": "measured", "I": r["I"], "phi": np.degrees(np.arctan(r["mu"])),
+                     "phi_err": np.degrees(r["mu_err"] / (1 + r["mu"] ** 2)),
+                     "phi_star": np.degrees(np.arcsin(r["sin_phi_star"])), "delta": r["delta"],
+                     "delta_err": r["delta_err"], "theta_1": np.degrees(r["theta_1"]),
+                     "theta_1_eq7": np.degrees(r["theta_1_eq7"]), "theta_1_mc": np.degrees(r["theta_1_mc"])})
+        rows.append({"source": "seed 004", **paper})
+    return pd.DataFrame(rows)
+
+
+def _fit_value(report, name):
+    p = report["params"][name]
+    return p["value"], p["stderr"] if p["stderr"] is not None else np.nan
+
+
+def compare_with_paper(table, fits, rcp, probes, reference, rigid=()):
+    """Rows of ``s2_vs_paper.csv`` (:func:`micromacro.analysis.comparison_table`) for every number seed 004
+    reports for disks, each decided by :func:`micromacro.analysis.verdict` (uncertainty: one standard error;
+    NaN when not estimable, which cannot agree; a number from an unreliable fit is ``unreliable``, and the
+    reason is named in the quantity).
+
+    Bounds: the issue's (μ₀ ± 0.01, ν₀ ± 0.005, α ± 0.1, z* ± 0.1), else
+    stated per row. Quantities the paper gives at one I are compared at the
+    measured I nearest it in log I (:func:`nearest_row`; named in the quantity),
+    the isostatic z* at the lowest I reached.
+    ``reference``: the study's ``kappa``, ``n_c`` and ``restitution``, whose
+    probe the other probes are compared with (:func:`_probe_rows`); ``rigid``:
+    the ``inertial_shear_rigid`` records (the lowest continued run repeated at a
+    stiffer κ, each with its own reference), compared the same way.
+    """
+    t = table.sort_values("I")
+    low, high = t.iloc[0], nearest_row(t, TABLE1[1]["I"])
+    rcp_e = rcp["nu_p_err"] if rcp["nu_p_err"] is not None else np.nan
+    nu0, nu0_e = _fit_value(fits["nu"], "nu0")
+
+    def fitted(label, law, name, paper, bound, scale=1.0):
+        value, err = _fit_value(fits[law], name)
+        return comparison_row(label + unreliable_note(fits[law]), paper, scale * value, scale * err, bound,
+                              unreliable=not fits[law]["reliable"])
+
+    harmonic = np.abs(t["mu"] - t["mu_harmonic"]) / t["mu"]
+    worst = harmonic.idxmax()
+    rows = [
+        fitted("mu0 (eq. 10 fit)", "mu", "mu0", MU["mu0"], 0.01),
+        fitted("alpha (eq. 10 fit)", "mu", "alpha", MU["alpha"], 0.1),
+        fitted("a (eq. 10 fit)", "mu", "a", MU["a"], 0.15),
+        fitted("sin phi*_0 (eq. 10 law fitted to sin phi*)", "sin_phi_star", "mu0", SIN_PHI_STAR0, 0.01),
+        fitted("nu0 (eq. 11 fit)", "nu", "nu0", NU["nu0"], 0.005),
+        fitted("b (eq. 11 fit)", "nu", "b", NU["b"], 0.05),
+        fitted("beta (eq. 11 fit)", "nu", "beta", NU["beta"], 0.15),
+        comparison_row("nu_RCP (isotropic frictionless compression at sigma_yy)", RCP[0], rcp["nu_p"], rcp_e, 0.005),
+        comparison_row("nu0 - nu_RCP (no dilatancy)", 0.0, nu0 - rcp["nu_p"], np.hypot(nu0_e, rcp_e), 0.005),
+        _isostatic_row(low, rigid),
+        fitted("z*_0 (eq. 11 form fitted to z*/4, times 4)", "z_star", "nu0", Z_ISOSTATIC, 0.1, scale=4.0),
+        comparison_row(f"Delta at I = {high['I']:.3g} (paper: I = 0.19)", TABLE1[1]["delta"], high["delta"], high["delta_err"], 0.03),
+        comparison_row(f"phi = atan mu at I = {high['I']:.3g} (deg; paper: I = 0.19)", TABLE1[1]["phi"],
+                       np.degrees(np.arctan(high["mu"])), np.degrees(high["mu_err"] / (1 + high["mu"] ** 2)), 1.5),
+        comparison_row(f"theta_1 at I = {high['I']:.3g} (deg; paper: eq. 7 at I = 0.19)", TABLE1[1]["theta_1_eq7"],
+                       np.degrees(high["theta_1"]), np.degrees(high["theta_1_err"]), 3.0),
+        comparison_row(f"theta_c at I = {high['I']:.3g} (deg; paper: large I)", THETA_C["large"][1], np.degrees(high["theta_c"]),
+                       np.degrees(high["theta_c_err"]), 5.0),
+        comparison_row(f"theta_c at I = {low['I']:.3g} (deg; paper: small I)", THETA_C["small"][1], np.degrees(low["theta_c"]),
+                       np.degrees(low["theta_c_err"]), 5.0),
+        comparison_row(f"|mu - mu_harmonic|/mu, worst I = {t.loc[worst, 'I']:.3g} (eq. 15 holds)", 0.0,
+                       harmonic[worst], np.hypot(t.loc[worst, "mu_err"], t.loc[worst, "mu_harmonic_err"])
+                       / t.loc[worst, "mu"], 0.15),
+    ]
+    rows += _probe_rows(probes, reference)
+    for r in rigid:
+        common = {"status": "ok", "n_c": reference["n_c"], "restitution": reference["restitution"],
+                  "inertial_number": r["inertial_number"]}
+        rows += _probe_rows([{**r["reference"], **common}, {**r, **common}], reference)
+    return comparison_table(rows)
+
+
+def _isostatic_row(lowest, rigid):
+    """z* at the lowest I against the isostatic 4 of rigid grains: from the stiffest rigid-limit repeat of
+    that run when there is one (z* of soft grains counts contacts that rigid ones would not close), else
+    from the run at the study's κ, which the quantity then says is not the rigid limit."""
+    if not rigid:
+        return comparison_row(f"z* at the lowest I = {lowest['I']:.3g}, study's kappa (no rigid-limit repeat; "
+                              "isostatic)", Z_ISOSTATIC, lowest["z_star"], lowest["z_star_err"], 0.1)
+    stiff = max(rigid, key=lambda r: r["kappa"])
+    return comparison_row(f"z* at the lowest I = {lowest['I']:.3g}, rigid limit (kappa = {stiff['kappa']:g} "
+                          "repeat; isostatic)", Z_ISOSTATIC, stiff["z_star"], stiff["z_star_err"], 0.1)
+
+
+def _probe_rows(probes, reference):
+    """Rigid-limit, time-step and restitution checks: differences between a probe and the reference probe
+    (the study's κ, n_c, e) that the paper's model (rigid grains, e = 0, exact dynamics) says vanish, for the
+    probes that vary one of them towards that model (stiffer κ, smaller dt) or e at either side. Each difference
+    is held to the precision the issue asks of that quantity (μ₀ ± 0.01, ν₀ ± 0.005, z* ± 0.1)."""
+    ok = [p for p in probes if p["status"] == "ok"]
+    keys = ("kappa", "n_c", "restitution")
+    ref = next((p for p in ok if all(p[k] == reference[k] for k in keys)), None)
+    if ref is None:
+        return []
+    rows = []
+    for p in ok:
+        varied = [k for k in keys if p[k] != ref[k]]
+        if len(varied) != 1 or (varied[0] in ("kappa", "n_c") and p[varied[0]] < ref[varied[0]]):
+            continue
+        key = varied[0]
+        for name, bound in (("mu", 0.01), ("nu", 0.005), ("z_star", 0.1)):  # the issue's bounds on mu0, nu0, z*
+            rows.append(comparison_row(
+                f"{name}({key} = {p[key]:g}) - {name}({key} = {ref[key]:g}) at I = {p['inertial_number']:g}",
+                0.0, p[name] - ref[name], np.hypot(p[name + "_err"], ref[name + "_err"]), bound))
+    return rows
+
+
+def _read(path):
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def s2_vs_paper(table, fits, rcp, probes, rigid, cfg):
+    """``s2_vs_paper.csv`` from the artifacts: the steady table, its fits, the RCP record, the probes and the
+    rigid-limit repeats; ``cfg``: the ``inertial_shear`` keys naming the reference probe (``contact``,
+    ``integration``)."""
+    import pandas as pd
+
+    reference = {"kappa": cfg["contact"]["kappa"], "n_c": cfg["integration"]["n_c"],
+                 "restitution": cfg["contact"]["restitution"]}
+    return compare_with_paper(pd.read_csv(table), _read(fits)["fits"], _read(rcp), [_read(p) for p in probes],
+                              reference, [_read(p) for p in rigid])
+
+
+def s2_table1_angles(table):
+    """``s2_table1_angles.csv``: :func:`table1` of the steady table."""
+    import pandas as pd
+
+    return table1(pd.read_csv(table))
