@@ -1,5 +1,6 @@
 # micromacro: packing -> DEM shear -> coarse-graining -> fits -> figures.
-# Reads like a table of contents; every rule calls one function of micromacro.pipeline.
+# Reads like a table of contents; every rule calls one function of micromacro.pipeline, the generic
+# rules for every scene, rules/scenes.smk for what each scene declares (micromacro.scenes).
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -23,11 +24,10 @@ include: "rules/packing.smk"
 include: "rules/simulate.smk"
 include: "rules/coarsegrain.smk"
 include: "rules/fit.smk"
-include: "rules/figures.smk"
+include: "rules/scenes.smk"
 
 
 rule all:
     default_target: True
     input:
-        FIGURES,
-        TABLES,
+        targets(config),

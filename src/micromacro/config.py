@@ -67,38 +67,12 @@ def validate(config):
         if err.validator == "additionalProperties":
             key = key if key != "<top level>" else "config"
         raise ConfigError(f"{key}: {err.message}")
-    _check_continued(config)
+    from .scenes import SCENES
+
+    for spec in SCENES.values():
+        if spec.check is not None:
+            spec.check(config[spec.name])
     return config
-
-
-def _check_continued(config):
-    """The continued S2 runs must chain downwards from the sweep's lowest I; their κ check needs one."""
-    section = config["inertial_shear"]  # always there once validated (its default is {})
-    chain = [min(section["inertial_numbers"])] + list(section["continued"]["inertial_numbers"])
-    if any(b >= a for a, b in zip(chain, chain[1:])):
-        raise ConfigError("inertial_shear.continued.inertial_numbers: each must be below the one before it "
-                          f"and the first below the sweep's lowest I = {chain[0]:g}, got {chain[1:]}")
-    if section["continued"]["kappas"] and len(chain) == 1:
-        raise ConfigError("inertial_shear.continued.kappas: the rigid-limit check repeats the lowest continued run; "
-                          "list at least one in inertial_shear.continued.inertial_numbers")
-
-
-def s2_runs(section):
-    """Every S2 shear run of a validated ``inertial_shear`` section, by its nominal I as the rules name it (``:g``).
-
-    Returns
-    -------
-    dict
-        name -> ``{"strain": γ, "start": None}`` for the sweep (each starts from the
-        packing), ``{"strain": γ_continued, "start": name}`` for a continued run
-        (it starts from the last snapshot of run ``name``, the next higher I).
-    """
-    runs = {f"{i:g}": {"strain": section["strain"], "start": None} for i in section["inertial_numbers"]}
-    above = f"{min(section['inertial_numbers']):g}"
-    for i in section["continued"]["inertial_numbers"]:
-        runs[f"{i:g}"] = {"strain": section["continued"]["strain"], "start": above}
-        above = f"{i:g}"
-    return runs
 
 
 def load(path=None, overrides=None):
@@ -112,37 +86,10 @@ def load(path=None, overrides=None):
     return validate(config)
 
 
-# Which keys of a scene's section each stage reads: a rule's params hold only
-# these, so Snakemake reruns a stage only when something it uses changed.
-_COMMON = ("grains", "contact", "integration", "width", "height", "solid_fraction", "pressure")
-_S2 = ("grains", "contact", "integration", "pressure")
-_S2_CELL = ("width", "height", "wall_thickness")
-_S2_RUN = ("min_time", "samples", "snapshots")  # the strain is per run (s2_runs)
-STAGE_KEYS = {
-    "plane_shear": {
-        "packing": _COMMON + ("packing_time",),
-        "run": _COMMON + ("servo_damping_ratio", "duration", "series_every", "snapshot_every"),
-        "fields": ("grains", "coarse_grain"),
-        "rheology": ("grains", "pressure", "height", "coarse_grain"),
-        "transient": ("coarse_grain",),
-        "compare": ("height", "coarse_grain"),
-        "cost": _COMMON + ("servo_damping_ratio", "packing_time", "duration", "series_every", "snapshot_every",
-                           "coarse_grain", "cost"),
-    },
-    "inertial_shear": {
-        "rcp": _S2 + ("compression", "rcp"),
-        "packing": _S2 + _S2_CELL + ("compression",),
-        "run": _S2 + _S2_CELL + _S2_RUN,
-        "probe": _S2 + _S2_CELL + _S2_RUN + ("probe", "coarse_grain"),
-        "rigid": _S2 + _S2_CELL + _S2_RUN + ("coarse_grain",),
-        "fields": ("grains", "coarse_grain"),
-        "steady": ("grains", "pressure", "coarse_grain"),
-        "compare": ("contact", "integration"),
-    },
-}
-
-
 def stage_params(config, scene, stage):
-    """The part of ``config[scene]`` that ``stage`` depends on (a new dict)."""
+    """The part of ``config[scene]`` that ``stage`` reads (its scene's ``keys[stage]``; a new dict):
+    a rule's params hold only these, so Snakemake reruns a stage only when something it uses changed."""
+    from .scenes import SCENES
+
     section = config[scene]
-    return {key: copy.deepcopy(section[key]) for key in STAGE_KEYS[scene][stage]}
+    return {key: copy.deepcopy(section[key]) for key in SCENES[scene].keys[stage]}

@@ -14,18 +14,18 @@ default-resources:
   mem_mb: 4000
   runtime: 60                        # minutes
   cpus_per_task: 1
-set-threads:
-  plane_shear_packing: 4
-  plane_shear_run: 8
+set-threads:                         # the generic rules serve every scene
+  packing: 4
+  run: 8
 set-resources:
-  plane_shear_packing:
+  packing:
     cpus_per_task: 4
     runtime: 240
     mem_mb: 8000
-  plane_shear_run:                   # ~1e11 particle-steps at paper scale: days on 8 cores
+  run:                               # ~1e11 particle-steps at paper scale: days on 8 cores
     cpus_per_task: 8
     runtime: 4320
     mem_mb: 32000
-  plane_shear_fields:
+  fields:
     runtime: 240
     mem_mb: 16000
