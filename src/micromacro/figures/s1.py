@@ -8,6 +8,7 @@ import matplotlib.ticker
 import numpy as np
 import pandas as pd
 
+from ..papers import seed002
 from .style import fit_label, fit_linestyle, new_figure, note_unreliable, save
 
 LABELS = {"mu_prime": r"$\mu'$ (top plate)", "mu_e": r"$\mu_e$ (bulk stress)",
@@ -15,13 +16,12 @@ LABELS = {"mu_prime": r"$\mu'$ (top plate)", "mu_e": r"$\mu_e$ (bulk stress)",
 COLOURS = {"mu_prime": "C0", "mu_e": "C1", "mu_star": "C2"}
 
 
-def fig13_mu_I(table_path, fits_path, out_path):
+def fig13_mu_I(table, fits, out):
     """Steady μ′, μ_e and μ* against I, their μ(I) fits and the paper's table-2 curves (fig. 13)."""
     from ..fits import get_law
-    from ..scenes.plane_shear import PAPER_TABLE2
 
-    table = pd.read_csv(table_path)
-    with open(fits_path) as fh:
+    table = pd.read_csv(table)
+    with open(fits) as fh:
         reports = json.load(fh)["fits"]
     mu_I = get_law("mu_I").func
     fig, axes = new_figure(1, 1, width=4.2, height=3.2)
@@ -36,7 +36,7 @@ def fig13_mu_I(table_path, fits_path, out_path):
         values = [rep["params"][k]["value"] for k in ("mu_s", "mu_2", "I0")]
         ax.plot(grid, mu_I(grid, *values), fit_linestyle(rep), color=c, lw=1,
                 label=fit_label(rep, "fit: $\\mu_s$={mu_s:.3f}, $\\mu_g$={mu_2:.3f}, $I_0$={I0:.3f}"))
-        ax.plot(grid, mu_I(grid, *PAPER_TABLE2[name]), ":", color=c, lw=1, alpha=0.7)
+        ax.plot(grid, mu_I(grid, *seed002.TABLE2[name]), ":", color=c, lw=1, alpha=0.7)
     ax.plot([], [], "k:", lw=1, label="seed 002 table 2")
     ax.set_xlabel("inertial number $I$")
     ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(5))
@@ -47,7 +47,7 @@ def fig13_mu_I(table_path, fits_path, out_path):
     ax.legend(loc="lower right", fontsize=5.5)
     ax.set_title("S1 steady rheology (seed 002 fig. 13)", fontsize=8)
     note_unreliable(fig, reports)
-    save(fig, out_path)
+    save(fig, out)
 
 
 # --------------------------------------------------------------------- transient figures (figs. 2, 4–12)
@@ -125,11 +125,11 @@ def _vs(axes_t, axes_e, tr, curves):
         ax_e.set_xlabel(r"$\dot\varepsilon^e_{xx}$")
 
 
-def fig02_flow(transient_path, out_path):
+def fig02_flow(transient, out):
     """Horizontal flow state (seed 002 fig. 2): ε̇ᵉₓₓ(t) with the detected T/A/S stages, the layer
     velocity over time, V_x(y) at the stage moments, DH_F against time and ε̇ᵉₓₓ, V_x(t) of
     representative layers, P(y), ∂V_x/∂y and I(y) (means over the 5 snapshots around each moment)."""
-    tr = read_transient(transient_path)
+    tr = read_transient(transient)
     s, prof, lay = tr["series"], tr["profiles"], tr["layers"]
     v, d = tr["stats"]["plate_velocity"], _d(tr)
     y_lay = 0.5 * (lay["edges"][1:] + lay["edges"][:-1]) / d
@@ -177,7 +177,7 @@ def fig02_flow(transient_path, out_path):
     axes[1, 3].legend(fontsize=5)
     fig.suptitle(f"S1 flow state, V_s = {tr['stats']['paper_velocity']:g} m/s (seed 002 fig. 2)", fontsize=8)
     fig.tight_layout()
-    save(fig, out_path)
+    save(fig, out)
 
 
 def _d(tr):
@@ -185,10 +185,10 @@ def _d(tr):
     return float(np.mean(np.diff(tr["layers"]["edges"])))
 
 
-def fig04_dilatancy(transient_path, out_path):
+def fig04_dilatancy(transient, out):
     """Vertical flow and dilatancy (seed 002 fig. 4): layer-averaged V_y(y) at the stage moments,
     ε_yy = (H_t − H₀)/H₀ against time and against ε̇ᵉₓₓ."""
-    tr = read_transient(transient_path)
+    tr = read_transient(transient)
     s, prof = tr["series"], tr["profiles"]
     v, d = tr["stats"]["plate_velocity"], _d(tr)
     fig, axes = new_figure(1, 3, width=2.8, height=2.5)
@@ -201,26 +201,26 @@ def fig04_dilatancy(transient_path, out_path):
     _vs([axes[0, 1]], [axes[0, 2]], tr, [(r"$\varepsilon_{yy}$", [(s["eps_yy"], "")])])
     fig.suptitle(f"S1 dilatancy, V_s = {tr['stats']['paper_velocity']:g} m/s (seed 002 fig. 4)", fontsize=8)
     fig.tight_layout()
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig05_plate(transient_path, out_path):
+def fig05_plate(transient, out):
     """Boundary friction (seed 002 fig. 5): σ_n/P, σ_t/P, μ′ at the top plate and the bulk φ,
     against time (top row) and ε̇ᵉₓₓ (bottom row)."""
-    tr = read_transient(transient_path)
+    tr = read_transient(transient)
     s, p = tr["series"], _pressure(tr)
     fig, axes = new_figure(2, 4, width=2.4, height=2.2)
     _vs(axes[0], axes[1], tr, [(r"$\sigma_n/P$", [(s["sigma_n"] / p, "")]), (r"$\sigma_t/P$", [(s["sigma_t"] / p, "")]),
                                (r"$\mu'$", [(s["mu_prime"], "")]), (r"$\phi$ (bulk)", [(s["phi"], "")])])
     fig.suptitle(f"S1 top plate, V_s = {tr['stats']['paper_velocity']:g} m/s (seed 002 fig. 5)", fontsize=8)
     fig.tight_layout()
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig06_stress(transient_path, out_path):
+def fig06_stress(transient, out):
     """Bulk stress (seed 002 fig. 6): σ_xx/P, σ_yy/P, σ_xy/P, σ_xx/σ_yy and μ′ against μ_e = σ_xy/σ_yy,
     against time (top row) and ε̇ᵉₓₓ (bottom row)."""
-    tr = read_transient(transient_path)
+    tr = read_transient(transient)
     s, p = tr["series"], _pressure(tr)
     fig, axes = new_figure(2, 4, width=2.4, height=2.2)
     _vs(axes[0], axes[1], tr, [
@@ -230,7 +230,7 @@ def fig06_stress(transient_path, out_path):
         ("friction", [(s["mu_prime"], r"$\mu'$"), (s["mu_e"], r"$\mu_e$")])])
     fig.suptitle(f"S1 bulk stress, V_s = {tr['stats']['paper_velocity']:g} m/s (seed 002 fig. 6)", fontsize=8)
     fig.tight_layout()
-    save(fig, out_path)
+    save(fig, out)
 
 
 def draw_network(ax, snap, title):
@@ -254,15 +254,15 @@ def draw_network(ax, snap, title):
     ax.grid(False)
 
 
-def fig07_network(transient_path, run_path, out_path):
+def fig07_network(transient, run, out):
     """Contact network (seed 002 fig. 7): force-network pictures at the stage moments, and N_c with
     Z, N_cˢ with R_cˢ, N_cʷ with R_cʷ, B_fˢ with B_fʷ against ε̇ᵉₓₓ."""
     from ..io import runfile
 
-    tr = read_transient(transient_path)
+    tr = read_transient(transient)
     s = tr["series"]
     times = [p["t"] for p in tr["polar"]][:4]
-    snaps = [sn for sn in runfile.read_snapshots(run_path) if any(np.isclose(sn.t, t) for t in times)]
+    snaps = [sn for sn in runfile.read_snapshots(run) if any(np.isclose(sn.t, t) for t in times)]
     fig, axes = new_figure(2, 4, width=2.6, height=2.2)
     for ax, snap in zip(axes[0], snaps):
         draw_network(ax, snap, f"t = {snap.t:.3g} s")
@@ -280,15 +280,15 @@ def fig07_network(transient_path, run_path, out_path):
         _stages(ax, tr, "exx")
     fig.suptitle(f"S1 contact network, V_s = {tr['stats']['paper_velocity']:g} m/s (seed 002 fig. 7)", fontsize=8)
     fig.tight_layout()
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig08_anisotropy(transient_path, out_path):
+def fig08_anisotropy(transient, out):
     """Fabric and force anisotropy (seed 002 fig. 8): polar P(θ), f_n(θ), f_t(θ) at the stage
     moments, a_c, a_n, a_t, and μ* = ½(a_c + a_n + a_t) with μ_e, against ε̇ᵉₓₓ."""
     import matplotlib.pyplot as plt
 
-    tr = read_transient(transient_path)
+    tr = read_transient(transient)
     s = tr["series"]
     with plt.rc_context():
         fig = plt.figure(figsize=(10.4, 4.6))
@@ -316,14 +316,14 @@ def fig08_anisotropy(transient_path, out_path):
     ax.legend(fontsize=6)
     fig.suptitle(f"S1 anisotropies, V_s = {tr['stats']['paper_velocity']:g} m/s (seed 002 fig. 8)", fontsize=8)
     fig.tight_layout()
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig10_velocities(transient_paths, out_path):
+def fig10_velocities(transients, out):
     """Shear-velocity dependence of the transient (seed 002 fig. 10): σ_n/P, σ_t/P, μ′ at the plate
     and σ_yy/P, σ_xy/P, μ_e in the bulk against ε̇ᵉₓₓ, one colour per V_s."""
     fig, axes = new_figure(2, 3, width=2.8, height=2.3)
-    for path in transient_paths:
+    for path in transients:
         tr = read_transient(path)
         s, p, label = tr["series"], _pressure(tr), f"{tr['stats']['paper_velocity']:g} m/s"
         for ax, values in zip(axes.flat, (s["sigma_n"] / p, s["sigma_t"] / p, s["mu_prime"], s["sigma_yy"] / p,
@@ -335,15 +335,15 @@ def fig10_velocities(transient_paths, out_path):
     axes[0, 0].legend(fontsize=5, markerscale=3)
     fig.suptitle("S1 transient against V_s (seed 002 fig. 10)", fontsize=8)
     fig.tight_layout()
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig11_anisotropy_velocities(transient_paths, table_path, out_path):
+def fig11_anisotropy_velocities(transients, table, out):
     """Anisotropies against V_s (seed 002 figs. 11 and 13b): a_c, a_n, a_t, μ* over the transient
     (against ε̇ᵉₓₓ, one colour per V_s) and their steady values against I with the paper's ranges."""
-    table = pd.read_csv(table_path)
+    table = pd.read_csv(table)
     fig, axes = new_figure(1, 5, width=2.3, height=2.3)
-    for path in transient_paths:
+    for path in transients:
         tr = read_transient(path)
         s = tr["series"]
         for ax, key in zip(axes[0], ("a_c", "a_n", "a_t", "mu_star")):
@@ -352,26 +352,26 @@ def fig11_anisotropy_velocities(transient_paths, table_path, out_path):
         ax.set(xlabel=r"$\dot\varepsilon^e_{xx}$", ylabel=label)
     axes[0, 0].legend(fontsize=5, markerscale=3)
     ax = axes[0, 4]
-    for key, (lo, hi), c in (("a_c", (0.34, 0.47), "C0"), ("a_n", (0.23, 0.30), "C1"), ("a_t", (0.06, 0.09), "C2")):
+    for (key, (lo, hi)), c in zip(seed002.ANISOTROPY_RANGE.items(), ("C0", "C1", "C2")):
         ax.errorbar(table["I"], table[key], yerr=table.get(key + "_err"), fmt="o", color=c, label=key, capsize=2)
-        ax.plot([0.033, 0.133], [lo, hi], ":", color=c, lw=1)
+        ax.plot(seed002.I_RANGE, [lo, hi], ":", color=c, lw=1)
     ax.plot([], [], "k:", label="seed 002 (range)")
     ax.set(xlabel="I", ylabel="steady anisotropy")
     ax.legend(fontsize=5)
     fig.suptitle("S1 anisotropies against V_s and I (seed 002 figs. 11, 13b)", fontsize=8)
     fig.tight_layout()
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig12_network_velocities(table_path, run_paths, out_path):
+def fig12_network_velocities(table, runs, out):
     """Steady contact network against V_s (seed 002 fig. 12): the last snapshot's force network of
     each run, steady N_cˢ and N_cʷ, and B_fˢ and B_fʷ against V_s."""
     from ..io import runfile
 
-    table = pd.read_csv(table_path)
-    n = len(run_paths)
+    table = pd.read_csv(table)
+    n = len(runs)
     fig, axes = new_figure(1, n + 2, width=2.2, height=2.4)
-    for ax, path, v in zip(axes[0], run_paths, table["V_s"]):
+    for ax, path, v in zip(axes[0], runs, table["V_s"]):
         times = runfile.snapshot_times(path)
         (snap,) = runfile.read_snapshots(path, t_min=times[-1])
         draw_network(ax, snap, f"V_s = {v:g} m/s")
@@ -387,33 +387,32 @@ def fig12_network_velocities(table_path, run_paths, out_path):
     ax.legend(fontsize=6)
     fig.suptitle("S1 steady network against V_s (seed 002 fig. 12)", fontsize=8)
     fig.tight_layout()
-    save(fig, out_path)
+    save(fig, out)
 
 
-def cost_accuracy(summary_paths, perf_paths, transient_path, perf_path, scene_cfg, out_path):
+def cost_accuracy(summaries, perfs, transient, perf, cfg, out):
     """Speed against accuracy of S1 at one V_s: steady μ_e, steady a_c and the stage times scaled to
     the paper's height, (96 d/H)² t, against the CPU seconds of the shear run, for the cost variants
     (system size, κ, dt = t_c/n_c) and the default run; the paper's values dotted."""
-    from ..scenes import plane_shear as ps
+    from ..scenes.plane_shear.analysis import cost_summary
 
     points = []
-    for s_path, p_path in zip(summary_paths, perf_paths):
+    for s_path, p_path in zip(summaries, perfs):
         with open(s_path) as fh, open(p_path) as gh:
-            summary, perf = json.load(fh), json.load(gh)
-        points.append((summary["variant"], summary, perf))
-    tr = read_transient(transient_path)
-    with open(perf_path) as fh:
-        perf = json.load(fh)
-    default = ps.cost_summary(tr["series"], tr["stats"], scene_cfg["coarse_grain"]["steady_from"] * tr["series"]["t"][-1],
-                              scene_cfg["height"])
-    points.append((f"default H{scene_cfg['height']:g}", default, perf))
-    velocity = scene_cfg["cost"]["velocity"]
-    nominal_i = velocity / (ps.PAPER_HEIGHT * scene_cfg["grains"]["diameter"]) * scene_cfg["grains"]["diameter"] / np.sqrt(
-        scene_cfg["pressure"] / scene_cfg["grains"]["density"])
-    mu_s, mu_g, i0 = ps.PAPER_TABLE2["mu_e"]
+            summary, record = json.load(fh), json.load(gh)
+        points.append((summary["variant"], summary, record))
+    tr = read_transient(transient)
+    with open(perf) as fh:
+        record = json.load(fh)
+    default = cost_summary(tr["series"], tr["stats"], cfg["coarse_grain"]["steady_from"] * tr["series"]["t"][-1],
+                           cfg["height"])
+    points.append((f"default H{cfg['height']:g}", default, record))
+    velocity = cfg["cost"]["velocity"]
+    nominal_i = velocity / (seed002.PAPER_HEIGHT * cfg["grains"]["diameter"]) * cfg["grains"]["diameter"] / np.sqrt(
+        cfg["pressure"] / cfg["grains"]["density"])
     fig, axes = new_figure(1, 3, width=3.0, height=2.7)
-    for name, summary, perf in points:
-        cpu = perf.get("cpu_time_s", perf["wall_time_s"] * perf["threads"])
+    for name, summary, record in points:
+        cpu = record.get("cpu_time_s", record["wall_time_s"] * record["threads"])
         marker = "*" if name.startswith("default") else "o"
         for ax, key in ((axes[0, 0], "mu_e"), (axes[0, 1], "a_c")):
             ax.errorbar(cpu, summary[key], yerr=summary[key + "_err"], fmt=marker, capsize=2, ms=6)
@@ -422,14 +421,15 @@ def cost_accuracy(summary_paths, perf_paths, transient_path, perf_path, scene_cf
         ax.plot(cpu, summary["t_T_scaled"], "C0" + marker, ms=6)
         ax.plot(cpu, summary["t_S_scaled"], "C3" + marker, ms=6)
         ax.annotate(name, (cpu, summary["t_S_scaled"]), fontsize=5, xytext=(3, 3), textcoords="offset points")
-    axes[0, 0].axhline(mu_s + (mu_g - mu_s) / (i0 / nominal_i + 1), color="k", ls=":", lw=1, label="table 2 at nominal I")
-    axes[0, 1].axhline(0.32, color="k", ls=":", lw=1, label="seed 002 (V_s = 0.5)")
-    axes[0, 2].axhline(6.5, color="C0", ls=":", lw=1, label="paper $t_T$")
-    axes[0, 2].axhline(27.0, color="C3", ls=":", lw=1, label="paper $t_S$")
+    axes[0, 0].axhline(seed002.mu_of_I(nominal_i, seed002.TABLE2["mu_e"]), color="k", ls=":", lw=1,
+                       label="table 2 at nominal I")
+    axes[0, 1].axhline(seed002.STEADY_ANISOTROPY["a_c"], color="k", ls=":", lw=1, label="seed 002 (V_s = 0.5)")
+    axes[0, 2].axhline(seed002.STAGE_TIMES["t_T"], color="C0", ls=":", lw=1, label="paper $t_T$")
+    axes[0, 2].axhline(seed002.STAGE_TIMES["t_S"], color="C3", ls=":", lw=1, label="paper $t_S$")
     for ax, label in zip(axes[0], (r"steady $\mu_e$", r"steady $a_c$", r"$(96d/H)^2\,t$ (s): $t_T$ blue, $t_S$ red")):
         ax.set(xscale="log", xlabel="CPU seconds (shear run)", ylabel=label)
         ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.legend(fontsize=5)
     fig.suptitle(f"S1 speed against accuracy at V_s = {velocity:g} m/s", fontsize=8)
     fig.tight_layout()
-    save(fig, out_path)
+    save(fig, out)

@@ -10,13 +10,10 @@ import matplotlib.ticker
 import numpy as np
 import pandas as pd
 
-from ..fits import fit, get_law
+from ..fits import get_law
+from ..papers import seed004
 from .style import fit_label, fit_linestyle, new_figure, note_unreliable, save
 
-#: Seed 004's fits for disks (eqs. 10–11) and its RCP value.
-PAPER_MU = {"mu0": 0.100, "a": 0.54, "alpha": 0.52}
-PAPER_NU = {"nu0": 0.8425, "b": 0.19, "beta": 0.71}
-PAPER_RCP = (0.8425, 0.0008)
 PAPER_STYLE = dict(color="0.45", ls=":", lw=1)
 
 
@@ -45,7 +42,7 @@ def _log_i(ax):
     ax.set_xlabel("inertial number $I$")
 
 
-def fig02_velocity(fields_paths, table_path, out_path):
+def fig02_velocity(fields, table, out):
     """Time-averaged vₓ(y)/v_wall across the gap at the smallest and largest I (fig. 2); homogeneity check.
 
     The dashed line is the homogeneous profile; the legend gives the bulk
@@ -54,14 +51,14 @@ def fig02_velocity(fields_paths, table_path, out_path):
     from ..cg import fields_from_h5
     import h5py
 
-    table = pd.read_csv(table_path).sort_values("I_nominal")
+    table = pd.read_csv(table).sort_values("I_nominal")
     fig, axes = new_figure(1, 1, width=3.6, height=3.2)
     ax = axes[0, 0]
     chosen = {table["I_nominal"].iloc[0], table["I_nominal"].iloc[-1]}
-    for path in fields_paths:
+    for path in fields:
         with h5py.File(path, "r") as h5:
-            fields = fields_from_h5(h5["profile"])
-        y, vx = fields.grid["y"], fields.data["velocity"][:, 0]
+            profile = fields_from_h5(h5["profile"])
+        y, vx = profile.grid["y"], profile.data["velocity"][:, 0]
         v_wall, h = vx[-1], y[-1] - y[0]
         row = table.iloc[np.argmin(np.abs(np.log(table["I_nominal"]) - np.log(_nominal(path))))]
         if row["I_nominal"] not in chosen:
@@ -76,7 +73,7 @@ def fig02_velocity(fields_paths, table_path, out_path):
     ax.set_ylim(0, 1)
     ax.legend(fontsize=6, loc="upper left")
     ax.set_title("S2 velocity profiles (seed 004 fig. 2)", fontsize=8)
-    save(fig, out_path)
+    save(fig, out)
 
 
 def _nominal(path):
@@ -84,10 +81,10 @@ def _nominal(path):
     return float(str(path).rsplit("/I", 1)[1][:-3])
 
 
-def fig03_delta(table_path, angles_path, out_path):
+def fig03_delta(table, angles, out):
     """Normal-stress difference Δ against I (fig. 3) and θ₁ measured, by eq. 7 and by Mohr–Coulomb (table 1)."""
-    table = pd.read_csv(table_path)
-    angles = pd.read_csv(angles_path)
+    table = pd.read_csv(table)
+    angles = pd.read_csv(angles)
     fig, axes = new_figure(1, 2, width=3.4, height=2.9)
     ax = axes[0, 0]
     ax.errorbar(table["I"], table["delta"], yerr=table["delta_err"], fmt="o", color="C3", capsize=2,
@@ -109,13 +106,13 @@ def fig03_delta(table_path, angles_path, out_path):
     ax.set_ylabel(r"$\theta_1$ (deg)")
     ax.legend(fontsize=5.5)
     _title(fig, "S2 normal-stress difference and principal direction (seed 004 fig. 3, table 1)")
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig04_mu_I(table_path, fits_path, out_path):
+def fig04_mu_I(table, fits, out):
     """μ = |σ_xy|/σ_yy and sin φ* = q/p against I with μ = μ₀ + a I^α fits (fig. 4), linear and log-linear."""
-    table = pd.read_csv(table_path)
-    reports = _read_fits(fits_path)
+    table = pd.read_csv(table)
+    reports = _read_fits(fits)
     law = get_law("mu_power").func
     grid = _i_grid(table)
     fig, axes = new_figure(1, 2, width=3.4, height=2.9)
@@ -126,7 +123,7 @@ def fig04_mu_I(table_path, fits_path, out_path):
                         label=label, ms=3)
             ax.plot(grid, law(grid, **_values(rep)), fit_linestyle(rep), color=colour, lw=1,
                     label=fit_label(rep, "fit: {mu0:.3f} + {a:.2f} $I^{{{alpha:.2f}}}$"))
-        ax.plot(grid, law(grid, **PAPER_MU), **PAPER_STYLE, label="seed 004: 0.100 + 0.54 $I^{0.52}$")
+        ax.plot(grid, law(grid, **seed004.MU), **PAPER_STYLE, label="seed 004: 0.100 + 0.54 $I^{0.52}$")
         ax.set_ylabel("friction coefficient")
         if log:
             _log_i(ax)
@@ -137,14 +134,14 @@ def fig04_mu_I(table_path, fits_path, out_path):
     axes[0, 0].legend(fontsize=5.5, loc="lower right")
     _title(fig, "S2 internal friction (seed 004 fig. 4, eq. 10)")
     note_unreliable(fig, {k: reports[k] for k in ("mu", "sin_phi_star")})
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig05_nu_I(table_path, fits_path, rcp_path, out_path):
+def fig05_nu_I(table, fits, rcp, out):
     """Solid fraction ν against I with ν = ν₀ − b I^β (fig. 5) and the measured RCP band (and the paper's)."""
-    table = pd.read_csv(table_path)
-    reports = _read_fits(fits_path)
-    with open(rcp_path) as fh:
+    table = pd.read_csv(table)
+    reports = _read_fits(fits)
+    with open(rcp) as fh:
         rcp = json.load(fh)
     law = get_law("nu_power").func
     grid = _i_grid(table)
@@ -154,18 +151,18 @@ def fig05_nu_I(table_path, fits_path, rcp_path, out_path):
     ax.errorbar(table["I"], table["nu"], yerr=table["nu_err"], fmt="o", color="C3", capsize=2, label=r"$\nu$ (bulk)")
     ax.plot(grid, law(grid, **_values(rep)), fit_linestyle(rep), color="C3", lw=1,
             label=fit_label(rep, r"fit: {nu0:.4f} − {b:.2f} $I^{{{beta:.2f}}}$"))
-    ax.plot(grid, law(grid, **PAPER_NU), **PAPER_STYLE, label=r"seed 004: 0.8425 − 0.19 $I^{0.71}$")
+    ax.plot(grid, law(grid, **seed004.NU), **PAPER_STYLE, label=r"seed 004: 0.8425 − 0.19 $I^{0.71}$")
     err = rcp["nu_p_err"] or 0.0
     ax.axhspan(rcp["nu_p"] - err, rcp["nu_p"] + err, color="C0", alpha=0.25, lw=0,
                label=f"RCP measured: {rcp['nu_p']:.4f} ± {err:.4f}")
-    ax.axhspan(PAPER_RCP[0] - PAPER_RCP[1], PAPER_RCP[0] + PAPER_RCP[1], color="0.5", alpha=0.3, lw=0, hatch="///",
+    ax.axhspan(seed004.RCP[0] - seed004.RCP[1], seed004.RCP[0] + seed004.RCP[1], color="0.5", alpha=0.3, lw=0, hatch="///",
                label="RCP seed 004: 0.8425 ± 0.0008")
     _log_i(ax)
     ax.set_ylabel(r"solid fraction $\nu$")
     ax.legend(fontsize=5.5, loc="lower left")
     ax.set_title("S2 solid fraction (seed 004 fig. 5, eq. 11)", fontsize=8)
     note_unreliable(fig, {"nu": rep})
-    save(fig, out_path)
+    save(fig, out)
 
 
 def _draw_network(ax, snap):
@@ -194,11 +191,11 @@ def _draw_network(ax, snap):
     ax.set_yticks([])
 
 
-def fig06_network(run_paths, out_path):
+def fig06_network(runs, out):
     """Contact networks at the smallest and largest I (fig. 6): the last snapshot of each run."""
     from ..io import runfile
 
-    paths = sorted(run_paths, key=_nominal)
+    paths = sorted(runs, key=_nominal)
     chosen = [paths[0], paths[-1]]
     fig, axes = new_figure(1, 2, width=3.0, height=3.4)
     for ax, path in zip(axes[0], chosen):
@@ -206,12 +203,12 @@ def fig06_network(run_paths, out_path):
         _draw_network(ax, snap)
         ax.set_title(f"nominal $I$ = {_nominal(path):g}", fontsize=7)
     _title(fig, "S2 contact networks (seed 004 fig. 6): rattlers light grey, walls yellow, red ∝ $f_n$")
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig07_connectivity(table_path, out_path):
+def fig07_connectivity(table, out):
     """Connectivity P_c (c = 0 … 6) and coordination z, z* = z/(1 − P₀) against I (fig. 7)."""
-    table = pd.read_csv(table_path)
+    table = pd.read_csv(table)
     fig, axes = new_figure(1, 2, width=3.4, height=2.9)
     ax = axes[0, 0]
     for c in range(7):
@@ -225,55 +222,49 @@ def fig07_connectivity(table_path, out_path):
     ax.errorbar(table["I"], table["z"], yerr=table["z_err"], fmt="o-", ms=3, capsize=2, label="$z$")
     ax.errorbar(table["I"], table["z_star"], yerr=table["z_star_err"], fmt="s-", ms=3, capsize=2,
                 label=r"$z^* = z/(1-P_0)$")
-    ax.axhline(4, color="k", lw=0.6, ls=":", label="isostatic 4")
-    ax.plot([6.2e-6], [3.993], "s", mfc="none", color="0.4", label="seed 004, $I$ = 6.2e-6")
+    ax.axhline(seed004.Z_ISOSTATIC, color="k", lw=0.6, ls=":", label="isostatic 4")
+    ax.plot([seed004.Z_STAR_LOWEST[0]], [seed004.Z_STAR_LOWEST[1]], "s", mfc="none", color="0.4", label="seed 004, $I$ = 6.2e-6")
     _log_i(ax)
     ax.set_ylabel("coordination")
     ax.legend(fontsize=5.5)
     _title(fig, "S2 connectivity (seed 004 fig. 7)")
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig09_polar(run_paths, steady_from, out_path):
-    """Polar diagrams of P(θ) and f_n(θ)/⟨f_n⟩ at the smallest and largest I with their eq. 12 fits (fig. 9).
-
-    Contacts pooled over the snapshots of the steady window (t ≥ ``steady_from`` · t_end).
-    """
-    from ..io import runfile
-    from ..scenes.inertial_shear import polar_histograms
-
-    paths = sorted(run_paths, key=_nominal)
-    chosen = [paths[0], paths[-1]]
+def fig09_polar(polar, out):
+    """Polar diagrams of P(θ) and f_n(θ)/⟨f_n⟩ at the smallest and largest I with their eq. 12 fits (fig. 9),
+    from the polar record (contacts pooled over each run's steady window, the fits done by the
+    ``inertial_shear_polar`` stage)."""
+    with open(polar) as fh:
+        records = json.load(fh)["runs"]
     fig, axes = new_figure(1, 2, width=3.0, height=3.0, subplot_kw={"projection": "polar"})
     theta_fine = np.linspace(0, 2 * np.pi, 361)
     contact, normal = get_law("fourier_contact").func, get_law("fourier_normal").func
-    for k, path in enumerate(chosen):
-        snaps = runfile.read_snapshots(path, t_min=steady_from * runfile.snapshot_times(path)[-1])
-        theta, density, fn = polar_histograms(snaps)
-        rep_c = fit("fourier_contact", theta, density)
-        full = np.isfinite(fn)
-        rep_n = fit("fourier_normal", theta[full], fn[full] / np.nanmean(fn))
+    for k, rec in enumerate(records):
+        theta, density, fn = (np.asarray(rec[key], dtype=float) for key in ("theta", "P", "f_n"))
+        fit_c, fit_n = _values(rec["fit_contact"]), _values(rec["fit_normal"])
         colour = f"C{3 * k}"
         both = np.concatenate([theta, theta + np.pi])
-        axes[0, 0].plot(both, np.tile(density, 2), "o", ms=2, color=colour, label=f"nominal $I$ = {_nominal(path):g}")
-        axes[0, 0].plot(theta_fine, contact(theta_fine, **rep_c.values), "--", color=colour, lw=0.9,
-                        label=f"fit $a_c$ = {rep_c.values['a_c']:.2f}")
+        axes[0, 0].plot(both, np.tile(density, 2), "o", ms=2, color=colour,
+                        label=f"nominal $I$ = {rec['inertial_number']:g}")
+        axes[0, 0].plot(theta_fine, contact(theta_fine, **fit_c), "--", color=colour, lw=0.9,
+                        label=f"fit $a_c$ = {fit_c['a_c']:.2f}")
         axes[0, 1].plot(both, np.tile(fn / np.nanmean(fn), 2), "o", ms=2, color=colour)
-        axes[0, 1].plot(theta_fine, normal(theta_fine, **rep_n.values), "--", color=colour, lw=0.9,
-                        label=f"fit $a_n$ = {rep_n.values['a_n']:.2f}")
+        axes[0, 1].plot(theta_fine, normal(theta_fine, **fit_n), "--", color=colour, lw=0.9,
+                        label=f"fit $a_n$ = {fit_n['a_n']:.2f}")
     axes[0, 0].set_title(r"$P(\theta)$", fontsize=8)
     axes[0, 1].set_title(r"$f_n(\theta)/\langle f_n\rangle$", fontsize=8)
     for ax in axes[0]:
         ax.legend(fontsize=5, loc="lower left", bbox_to_anchor=(-0.15, -0.3))
         ax.tick_params(labelsize=6)
     _title(fig, "S2 contact and force anisotropy (seed 004 fig. 9, eq. 12)")
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig10_mu_anisotropy(table_path, out_path):
+def fig10_mu_anisotropy(table, out):
     """μ and its harmonic estimate ½(a_c|sin 2θ_c| + a_n|sin 2θ_n|) (eq. 15) against I and against each other
     (fig. 10)."""
-    table = pd.read_csv(table_path)
+    table = pd.read_csv(table)
     fig, axes = new_figure(1, 2, width=3.4, height=2.9)
     ax = axes[0, 0]
     ax.errorbar(table["I"], table["mu"], yerr=table["mu_err"], fmt="o", color="C3", capsize=2, label=r"$\mu$")
@@ -291,12 +282,12 @@ def fig10_mu_anisotropy(table_path, out_path):
     ax.set_ylabel(r"$\mu$")
     ax.legend(fontsize=6)
     _title(fig, "S2 friction from the anisotropies (seed 004 fig. 10, eq. 15)")
-    save(fig, out_path)
+    save(fig, out)
 
 
-def fig11_anisotropy(table_path, out_path):
+def fig11_anisotropy(table, out):
     """Contact and force anisotropies a_c, a_n and their directions θ_c, θ_n (with θ₁) against I (fig. 11)."""
-    table = pd.read_csv(table_path)
+    table = pd.read_csv(table)
     fig, axes = new_figure(1, 2, width=3.4, height=2.9)
     ax = axes[0, 0]
     ax.errorbar(table["I"], table["a_c"], yerr=table["a_c_err"], fmt="o-", ms=3, capsize=2, label="$a_c$")
@@ -310,30 +301,32 @@ def fig11_anisotropy(table_path, out_path):
     ax.errorbar(table["I"], np.degrees(table["theta_n"]), yerr=np.degrees(table["theta_n_err"]), fmt="s-", ms=3,
                 capsize=2, label=r"$\theta_n$")
     ax.plot(table["I"], np.degrees(table["theta_1"]), "k+", label=r"$\theta_1$ (stress)")
-    ax.plot([1e-5, 0.19], [136.0, 145.2], "D", mfc="none", color="0.4", label=r"seed 004 $\theta_c$")
+    ax.plot(*zip(*seed004.THETA_C.values()), "D", mfc="none", color="0.4", label=r"seed 004 $\theta_c$")
     _log_i(ax)
     ax.set_ylabel("direction (deg)")
     ax.legend(fontsize=6)
     _title(fig, "S2 anisotropies (seed 004 fig. 11, eq. 12)")
-    save(fig, out_path)
+    save(fig, out)
 
 
-def cost_accuracy(table_path, perf_paths, out_path):
+def cost_accuracy(table, perf, extrapolation, out):
     """Cost of each I point and the error of μ₀ and ν₀ against the total CPU time, adding lower-I points.
 
     CPU time = wall time × threads from each run's ``.perf.json`` (measured,
     so this figure is the one artifact that differs between two builds).
-    Points are added from the largest I down; each cumulative set is refitted
-    with eqs. 10–11 (at least three points); drawn on log axes: the fits'
+    Points are added from the largest I down; each cumulative set's fits of
+    eqs. 10–11 (at least three points; the ``inertial_shear_extrapolation`` stage) are drawn on log axes: the fits'
     standard errors (open markers) and the distances to seed 004's
     μ₀ = 0.100 and ν₀ = 0.8425 (filled); dashed: the bounds 0.01 and 0.005.
     """
-    table = pd.read_csv(table_path).sort_values("I_nominal", ascending=False)
+    table = pd.read_csv(table).sort_values("I_nominal", ascending=False)
     cpu = {}
-    for path in perf_paths:
+    for path in perf:
         with open(path) as fh:
-            perf = json.load(fh)
-        cpu[_nominal(path.replace(".perf.json", ".h5"))] = perf["wall_time_s"] * perf["threads"]
+            record = json.load(fh)
+        cpu[_nominal(path.replace(".perf.json", ".h5"))] = record["wall_time_s"] * record["threads"]
+    with open(extrapolation) as fh:
+        sets = json.load(fh)["sets"]
     table["cpu"] = [cpu[i] for i in table["I_nominal"]]
     fig, axes = new_figure(1, 2, width=3.4, height=2.9)
     ax = axes[0, 0]
@@ -341,18 +334,13 @@ def cost_accuracy(table_path, perf_paths, out_path):
     ax.set_xlabel("inertial number $I$")
     ax.set_ylabel("CPU time per run (s)")
     ax = axes[0, 1]
-    total, rows = table["cpu"].cumsum().to_numpy(), []
-    for k in range(3, len(table) + 1):
-        sub = table.iloc[:k]
-        mu = fit("mu_power", sub["I"].to_numpy(), sub["mu"].to_numpy(), yerr=sub["mu_err"].to_numpy())
-        nu = fit("nu_power", sub["I"].to_numpy(), sub["nu"].to_numpy(), yerr=sub["nu_err"].to_numpy())
-        rows.append((total[k - 1], sub["I"].min(), mu.values["mu0"], mu.stderr["mu0"], nu.values["nu0"],
-                     nu.stderr["nu0"]))
+    total = table["cpu"].cumsum().to_numpy()
+    rows = [(total[s["n_points"] - 1], s["I_min"], s["mu0"], s["mu0_err"], s["nu0"], s["nu0_err"]) for s in sets]
     if rows:
         r = np.array(rows, dtype=float)
-        ax.plot(r[:, 0], np.abs(r[:, 2] - PAPER_MU["mu0"]), "o-", color="C3", label=r"$|\mu_0 - 0.100|$")
+        ax.plot(r[:, 0], np.abs(r[:, 2] - seed004.MU["mu0"]), "o-", color="C3", label=r"$|\mu_0 - 0.100|$")
         ax.plot(r[:, 0], r[:, 3], "o:", color="C3", mfc="none", label=r"std. error of $\mu_0$")
-        ax.plot(r[:, 0], np.abs(r[:, 4] - PAPER_NU["nu0"]), "s-", color="C0", label=r"$|\nu_0 - 0.8425|$")
+        ax.plot(r[:, 0], np.abs(r[:, 4] - seed004.NU["nu0"]), "s-", color="C0", label=r"$|\nu_0 - 0.8425|$")
         ax.plot(r[:, 0], r[:, 5], "s:", color="C0", mfc="none", label=r"std. error of $\nu_0$")
         for t, i_min in zip(r[:, 0], r[:, 1]):
             ax.annotate(f"{i_min:.2g}", (t, 0), textcoords="offset points", xytext=(0, 3), fontsize=5, ha="center",
@@ -366,20 +354,24 @@ def cost_accuracy(table_path, perf_paths, out_path):
     ax.set_ylabel("error of the extrapolation")
     ax.legend(fontsize=6)
     _title(fig, "S2 cost and accuracy")
-    save(fig, out_path)
+    save(fig, out)
 
 
-def stability(probe_paths, reference, out_path):
+def stability(probes, cfg, out):
     """Probe results (μ, ν, z*) against κ, dt/t_c and e at a fixed I; refused runs marked ✕ at their value.
 
-    ``reference``: the study's ``kappa``, ``n_c``, ``restitution``; each panel
+    ``cfg`` names the reference (the study's ``kappa``, ``n_c``, ``restitution``); each panel
     varies one of them, the others at the reference. Shaded: the reference
     run's μ ± 2 standard errors (drift = a point outside it).
     """
-    probes = []
-    for path in probe_paths:
+    from ..scenes.inertial_shear import reference as study_reference
+
+    reference = study_reference(cfg)
+    records = []
+    for path in probes:
         with open(path) as fh:
-            probes.append(json.load(fh))
+            records.append(json.load(fh))
+    probes = records
     keys = {"kappa": r"$\kappa = k_n/\sigma_{yy}$", "n_c": r"$dt/t_c = 1/n_c$", "restitution": "restitution $e$"}
     ref = next((p for p in probes if p["status"] == "ok" and all(p[k] == reference[k] for k in keys)), None)
     fig, axes = new_figure(3, 3, width=2.5, height=2.0, sharey="row")
@@ -409,4 +401,4 @@ def stability(probe_paths, reference, out_path):
                 ax.legend(fontsize=6)
     i_probe = probes[0]["inertial_number"] if probes else float("nan")
     _title(fig, f"S2 stability probes at nominal I = {i_probe:g}: one parameter varied, shaded = reference ± 2σ")
-    save(fig, out_path)
+    save(fig, out)
