@@ -3,7 +3,8 @@ from pathlib import Path
 
 import pytest
 
-from micromacro.config import ConfigError, load, s2_runs, stage_params, validate
+from micromacro.config import ConfigError, load, stage_params, validate
+from micromacro.scenes import SCENES
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = [ROOT / "config" / name for name in ("config.yaml", "smoke.yaml", "paper.yaml")]
@@ -50,7 +51,8 @@ def test_stage_params_hold_only_what_the_stage_reads():
 def test_continued_runs_chain_down_from_the_sweep():
     section = validate({"inertial_shear": {"inertial_numbers": [0.2, 0.001, 0.01], "strain": 4.0,
                                            "continued": {"inertial_numbers": [3e-4, 1e-4], "strain": 1.5}}})["inertial_shear"]
-    runs = s2_runs(section)
-    assert runs["0.2"] == runs["0.01"] == runs["0.001"] == {"strain": 4.0, "start": None}
-    assert runs["0.0003"] == {"strain": 1.5, "start": "0.001"} and runs["0.0001"] == {"strain": 1.5, "start": "0.0003"}
+    runs = {run.name: run for run in SCENES["inertial_shear"].runs(section)}
+    assert all(runs[f"I{i}"].start is None and runs[f"I{i}"].params["strain"] == 4.0 for i in (0.2, 0.01, 0.001))
+    assert (runs["I0.0003"].start, runs["I0.0003"].params) == ("I0.001", {"inertial": 3e-4, "strain": 1.5})
+    assert runs["I0.0001"].start == "I0.0003"
     assert "strain" not in stage_params({"inertial_shear": section}, "inertial_shear", "run")  # per run: no reruns

@@ -46,7 +46,7 @@ def smoke_twice(tmp_path_factory):
 def test_smoke_chain_builds_every_stage(smoke_twice):
     names = {str(p) for p in artifacts(smoke_twice[0])}
     assert {"packings/plane_shear.h5", "runs/plane_shear/v1.h5", "runs/plane_shear/v2.5.h5",
-            "fields/plane_shear/v1.h5", "fits/plane_shear/steady.csv", "fits/plane_shear/mu_I.json",
+            "fields/plane_shear/v1.h5", "fits/plane_shear/steady.csv", "fits/plane_shear/fits.json",
             "figures/s1_fig13_mu_I.png", "figures/s1_fig13_mu_I.pdf", "fields/plane_shear/transient_v1.h5",
             "figures/s1_fig02_flow.png", "figures/s1_fig08_anisotropy.png",
             "cost/plane_shear/H8.json", "tables/s1_vs_paper.csv"} <= names
@@ -55,7 +55,8 @@ def test_smoke_chain_builds_every_stage(smoke_twice):
     assert {"packings/inertial_shear.h5", "packings/inertial_shear_rcp.json", "runs/inertial_shear/I0.2.h5",
             "runs/inertial_shear/probes/k1000_n2_e0.05.json", "fields/inertial_shear/I0.05.h5",
             "fits/inertial_shear/steady.csv", "fits/inertial_shear/fits.json", "tables/s2_vs_paper.csv",
-            "tables/s2_table1_angles.csv", "figures/s2_fig04_mu_I.png", "figures/s2_stability.png"} <= names
+            "tables/s2_table1_angles.csv", "figures/s2_fig04_mu_I.png", "figures/s2_stability.png",
+            "fits/inertial_shear/polar.json", "fits/inertial_shear/extrapolation.json"} <= names
     probe = Path(smoke_twice[0]) / "results" / "runs" / "inertial_shear" / "probes" / "k1000_n2_e0.05.json"
     refused = json.loads(probe.read_text())
     assert refused["status"] == "refused"  # n_c = 2: dt = t_c/2, a result, not a crash
@@ -69,7 +70,7 @@ def test_continued_run_starts_from_the_end_of_the_run_above(smoke_twice):
     assert continued[0].t == 0.0 and np.array_equal(continued[0].x, above[-1].x)
     with h5py.File(runs / "I0.02.h5") as h5:
         record = read(h5)
-    assert record["params"]["start"] == "0.05" and record["params"]["strain"] == 0.25
+    assert record["params"]["run"] == {"inertial": 0.02, "strain": 0.25, "start": "I0.05"}
 
 
 def test_rigid_limit_repeat_of_the_lowest_run_enters_the_comparison(smoke_twice):
@@ -100,7 +101,7 @@ def test_artifacts_carry_provenance(smoke_twice):
     assert isinstance(record["dirty"], bool) and record["code_version"]
     perf = json.loads((results / "runs" / "plane_shear" / "v1.perf.json").read_text())
     assert perf["particle_steps_per_s"] > 0 and perf["wall_time_s"] > 0
-    fits = json.loads((results / "fits" / "plane_shear" / "mu_I.json").read_text())
+    fits = json.loads((results / "fits" / "plane_shear" / "fits.json").read_text())
     for name in ("mu_prime", "mu_e", "mu_star"):
         report = fits["fits"][name]
         assert set(report["params"]) == {"mu_s", "mu_2", "I0"}
@@ -118,33 +119,30 @@ def test_report_holds_every_figure_with_its_caption(smoke_twice):
 def test_slurm_profile_plans_the_paper_scale(tmp_path):
     out = snakemake(tmp_path, "-n", "--profile", str(ROOT / "config" / "profiles" / "slurm"),
                     configfile="paper.yaml").stdout
-    assert "rule plane_shear_run:" in out and "This was a dry-run" in out
+    assert "rule run:" in out and "This was a dry-run" in out
     assert out.count("rule plane_shear_cost:") == 4 and "H96_n25" in out and "H12_n100" not in out
 
 
 def test_default_study_plans_every_stage(tmp_path):
     out = snakemake(tmp_path, "-n", "--cores", "2", configfile="config.yaml").stdout
-    for rule in ("plane_shear_packing", "plane_shear_run", "plane_shear_fields", "plane_shear_rheology",
-                 "s1_fig13_mu_I", "all"):
+    for rule in ("packing", "run", "fields", "steady", "s1_fig13_mu_I", "s1_vs_paper", "all", "inertial_shear_rcp",
+                 "inertial_shear_probe", "inertial_shear_rigid", "s2_vs_paper", "s2_fig04_mu_I", "s2_stability"):
         assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
-    assert out.count("rule plane_shear_run:") == 5
-    for rule in ("inertial_shear_rcp", "inertial_shear_packing", "inertial_shear_probe", "inertial_shear_fields",
-                 "inertial_shear_steady", "inertial_shear_compare", "s2_fig04_mu_I", "s2_stability"):
-        assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
-    assert out.count("rule inertial_shear_run:") == 11  # 9 from the packing, 2 continued
+    assert out.count("rule packing:") == 2 and out.count("rule steady:") == 2
+    assert out.count("rule run:") == 5 + 11  # S1: 5 velocities; S2: 9 from the packing, 2 continued
 
 
 def test_one_target_plans_only_what_it_needs(tmp_path):
     out = snakemake(tmp_path, "-n", "--cores", "2", "results/runs/plane_shear/v1.h5").stdout
-    assert "rule plane_shear_packing:" in out and out.count("rule plane_shear_run:") == 1
-    assert "plane_shear_fields" not in out and "s1_fig13_mu_I" not in out
+    assert out.count("rule packing:") == 1 and out.count("rule run:") == 1
+    assert "rule fields:" not in out and "s1_fig13_mu_I" not in out
 
 
 def test_one_figure_plans_only_its_own_chain(tmp_path):
     out = snakemake(tmp_path, "-n", "--cores", "2", "results/figures/s1_fig13_mu_I.png", configfile="config.yaml").stdout
     rules = {line.split()[1].rstrip(":") for line in out.splitlines() if line.startswith("rule ")}
-    assert rules == {"plane_shear_packing", "plane_shear_run", "plane_shear_fields", "plane_shear_rheology",
-                     "s1_fig13_mu_I"}
+    assert rules == {"packing", "run", "fields", "steady", "s1_fig13_mu_I"}
+    assert "inertial_shear" not in out  # S1's chain only
 
 
 def test_lint_reports_only_the_kept_conda_advice(tmp_path):

@@ -1,11 +1,16 @@
 """Rule plumbing: dispatch by rule name, errors naming the rule, atomic outputs, progress, provenance."""
 import logging
+import re
+from pathlib import Path
 from types import SimpleNamespace
 
 import h5py
 import pytest
 
 from micromacro import pipeline
+from micromacro.config import load
+from micromacro.scenes import SCENES, declared_stages
+from micromacro.scenes.base import resolve
 from micromacro.io.atomic import atomic_h5, create_dataset, write_json
 from micromacro.io.provenance import config_hash, provenance
 from micromacro.progress import Progress
@@ -15,19 +20,31 @@ class Named(dict):
     """Stand-in for Snakemake's named lists (``.items()`` and ``len``)."""
 
 
+ROOT = Path(__file__).resolve().parents[1]
+SMOKE = load(ROOT / "config" / "smoke.yaml")
+
+
 def job(rule, **fields):
-    base = dict(input=Named(), output=Named(), params=Named(), wildcards=Named(), log=[], threads=1)
+    base = dict(input=Named(), output=Named(), params=Named(), wildcards=Named(), log=[], threads=1, config=SMOKE)
     base.update(fields)
     return SimpleNamespace(rule=rule, **base)
 
 
 def test_every_rule_of_the_workflow_has_its_function():
-    from pathlib import Path
-    import re
-
-    rules = Path(__file__).resolve().parents[1] / "rules"
+    rules = ROOT / "rules"
     names = set(re.findall(r"^rule (\w+):", "".join(p.read_text() for p in rules.glob("*.smk")), re.M))
-    assert names and names <= set(pipeline.RULES)
+    assert names - {"all"} == set(pipeline.GENERIC)
+    for path in ("smoke.yaml", "config.yaml", "paper.yaml"):
+        for name in declared_stages(load(ROOT / "config" / path)):
+            func, options = pipeline.rule_function(name, SMOKE)
+            assert callable(func) and all(callable(resolve(ref)) for ref in options.values()), name
+
+
+def test_every_scene_hook_resolves():
+    for spec in SCENES.values():
+        assert {"packing", "shear", "fields", "steady_row"} == set(spec.hooks)
+        assert all(callable(spec.hook(name)) for name in spec.hooks)
+        assert hasattr(resolve(spec.scene), "from_config")
 
 
 def test_unknown_rule_is_named():
@@ -37,9 +54,9 @@ def test_unknown_rule_is_named():
 
 def test_failing_rule_names_rule_and_cause_and_logs_traceback(tmp_path):
     log = tmp_path / "rule.log"
-    broken = job("plane_shear_fields", input=Named(run=str(tmp_path / "missing.h5")),
-                 output=Named(fields=str(tmp_path / "f.h5")), params=Named(scene={}), log=[str(log)])
-    with pytest.raises(pipeline.RuleError, match="rule plane_shear_fields: KeyError"):
+    broken = job("fields", input=Named(run=str(tmp_path / "missing.h5")), output=Named(fields=str(tmp_path / "f.h5")),
+                 params=Named(scene={}), wildcards=Named(scene="plane_shear", run="v1"), log=[str(log)])
+    with pytest.raises(pipeline.RuleError, match="rule fields: FileNotFoundError"):
         pipeline.run_rule(broken)
     assert "Traceback" in log.read_text()
     assert not (tmp_path / "f.h5").exists()

@@ -8,7 +8,9 @@ import pytest
 from micromacro import pipeline
 from micromacro.config import load, stage_params
 from micromacro.micro import stress_analysis
-from micromacro.scenes import inertial_shear as s2
+from micromacro.papers import seed004
+from micromacro.scenes.inertial_shear import analysis, stages
+from micromacro.scenes.inertial_shear import scene as s2
 
 
 def _tiny_config():
@@ -59,9 +61,9 @@ def test_eq7_is_the_principal_direction_and_mohr_coulomb_its_special_case():
     mu, delta = 0.25, 0.04
     sigma = np.array([[1 + 2 * delta, -mu], [-mu, 1.0]])  # sigma_yy = 1, shear of a top wall moving along +x
     s = stress_analysis(sigma)
-    assert float(s.theta_sigma) == pytest.approx(s2.theta1_eq7(mu, delta))
+    assert float(s.theta_sigma) == pytest.approx(analysis.theta1_eq7(mu, delta))
     assert float(s.sin_phi_star) == pytest.approx(np.hypot(mu, delta) / (1 + delta))  # eq. 8
-    assert s2.theta1_eq7(mu, mu**2) == pytest.approx(s2.theta1_mohr_coulomb(mu))  # Delta = tan^2 phi
+    assert analysis.theta1_eq7(mu, mu**2) == pytest.approx(analysis.theta1_mohr_coulomb(mu))  # Delta = tan^2 phi
 
 
 def _row(I, mu, nu, z_star):
@@ -88,7 +90,7 @@ def test_comparison_table_verdicts_and_probe_rows():
     rigid = [{"inertial_number": 1e-4, "kappa": 1e5, "mu": 0.1, "mu_err": 0.003, "nu": 0.845, "nu_err": 0.001,
               "z_star": 3.7, "z_star_err": 0.02, "reference": {"kappa": 1e4, "mu": 0.1, "mu_err": 0.003, "nu": 0.845,
                                                                "nu_err": 0.001, "z_star": 3.92, "z_star_err": 0.01}}]
-    out = s2.compare_with_paper(table, fits, rcp, probes, {"kappa": 1e4, "n_c": 25, "restitution": 0.05}, rigid)
+    out = seed004.compare_with_paper(table, fits, rcp, probes, {"kappa": 1e4, "n_c": 25, "restitution": 0.05}, rigid)
     assert list(out.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok", "verdict"]
     assert (out["ok"] == (out["verdict"] == "agree")).all()
     verdict = dict(zip(out["quantity"], out["ok"]))
@@ -99,11 +101,11 @@ def test_comparison_table_verdicts_and_probe_rows():
     assert verdict["nu0 (eq. 11 fit)"] and not verdict["nu_RCP (isotropic frictionless compression at sigma_yy)"]
     # the isostatic row takes the rigid-limit repeat's z* (3.7: a miss), not the soft run's 3.95
     assert decided["z* at the lowest I = 0.001, rigid limit (kappa = 100000 repeat; isostatic)"] == "miss"
-    no_repeat = s2.compare_with_paper(table, fits, rcp, probes, {"kappa": 1e4, "n_c": 25, "restitution": 0.05})
+    no_repeat = seed004.compare_with_paper(table, fits, rcp, probes, {"kappa": 1e4, "n_c": 25, "restitution": 0.05})
     assert dict(zip(no_repeat["quantity"], no_repeat["verdict"]))[
         "z* at the lowest I = 0.001, study's kappa (no rigid-limit repeat; isostatic)"] == "agree"
     assert verdict["phi = atan mu at I = 0.19 (deg; paper: I = 0.19)"]  # the row nearest the paper's I, not the last
-    angles = s2.table1(table)
+    angles = seed004.table1(table)
     assert list(angles.loc[angles["source"] == "measured", "I"]) == [1e-3, 0.19]
     assert decided["z*_0 (eq. 11 form fitted to z*/4, times 4) [fit unreliable: nu0 = 1 sits at its bound 1]"] \
         == "unreliable"
@@ -121,8 +123,8 @@ def tiny_packing(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("s2")
     cfg = _tiny_config()
     out = {"packing": str(tmp / "packing.h5"), "perf": str(tmp / "packing.perf.json")}
-    pipeline.inertial_shear_packing({}, out, {"scene": stage_params(cfg, "inertial_shear", "packing"),
-                                              "seed": 3}, {})
+    pipeline.stages.packing({}, out, {"scene": stage_params(cfg, "inertial_shear", "packing"), "seed": 3},
+                            {"scene": "inertial_shear"})
     return cfg, out["packing"], tmp
 
 
@@ -143,7 +145,7 @@ def test_packing_glues_layers_of_the_dense_packing(tiny_packing):
 def test_probe_records_a_refusal_as_data(tiny_packing, nc, status):
     cfg, path, tmp = tiny_packing
     out = {"probe": str(tmp / f"probe{nc}.json"), "perf": str(tmp / f"probe{nc}.perf.json")}
-    pipeline.inertial_shear_probe({"packing": path}, out, {"scene": stage_params(cfg, "inertial_shear", "probe")},
+    stages.probe({"packing": path}, out, {"scene": stage_params(cfg, "inertial_shear", "probe")},
                                   {"kappa": "1000", "nc": str(nc), "e": "0.05"})
     record = json.loads(open(out["probe"]).read())
     assert record["status"] == status and record["n_c"] == nc

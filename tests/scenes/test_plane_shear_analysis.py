@@ -5,7 +5,9 @@ import pandas as pd
 import pytest
 
 from micromacro.io.snapshot import Snapshot
-from micromacro.scenes import plane_shear as ps
+from micromacro.papers import seed002
+from micromacro.scenes.plane_shear import analysis as ps
+from micromacro.scenes.plane_shear import scene
 
 
 def _column(vx_of_y, height=10, d=1.0):
@@ -69,15 +71,15 @@ def test_compare_with_paper_covers_the_reference_numbers():
     stages = {"t_T": 0.4, "t_S": 1.4, "ordered": True}
     law = lambda i, p: p[0] + (p[1] - p[0]) / (p[2] / i + 1)  # noqa: E731
     I = np.array([0.033, 0.07, 0.13])
-    steady = pd.DataFrame({"V_s": [0.5, 1.0, 2.0], "I": I, "mu_e": law(I, ps.PAPER_TABLE2["mu_e"]),
+    steady = pd.DataFrame({"V_s": [0.5, 1.0, 2.0], "I": I, "mu_e": law(I, seed002.TABLE2["mu_e"]),
                            "a_c": [0.34, 0.4, 0.47], "a_n": [0.23, 0.26, 0.3], "a_t": [0.06, 0.07, 0.09],
                            "exx_rate": [0.97, 1.0, 1.03]})
     for key in ("a_c", "a_n", "a_t", "I", "mu_e", "exx_rate"):
         steady[key + "_err"] = 0.0
     fits = {name: {"params": {k: {"value": v, "stderr": None} for k, v in zip(("mu_s", "mu_2", "I0"), p)},
                    "reliable": True, "why": []}
-            for name, p in ps.PAPER_TABLE2.items()}
-    rows = pd.DataFrame(ps.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
+            for name, p in seed002.TABLE2.items()}
+    rows = pd.DataFrame(seed002.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
     assert list(rows.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok", "verdict"]
     decided = rows[rows["verdict"] != ""].groupby("verdict")["quantity"].apply(list).to_dict()
     # constant series: the initial values are the steady ones, and mu' never exceeds mu_e
@@ -95,7 +97,7 @@ def test_compare_with_paper_covers_the_reference_numbers():
     assert (rows["quantity"].str.startswith("table 2")).sum() == 9
     # the same numbers from an unreliable fit fail, and the row says why
     fits["mu_e"] = dict(fits["mu_e"], reliable=False, why=["5 points for 3 free parameters"])
-    rows = pd.DataFrame(ps.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
+    rows = pd.DataFrame(seed002.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
     table2 = rows[rows["quantity"].str.startswith("table 2 mu_e")]
     assert len(table2) == 3 and not table2["ok"].any() and (table2["verdict"] == "unreliable").all()
     assert table2["quantity"].str.contains("fit unreliable: 5 points").all()
@@ -103,6 +105,6 @@ def test_compare_with_paper_covers_the_reference_numbers():
 
 def test_variant_config_applies_overrides_only():
     cfg = {"height": 20, "width": 40, "duration": 2.5, "contact": {"kappa": 1e4}, "integration": {"n_c": 50}}
-    out = ps.variant_config(cfg, {"height": 12, "kappa": 1e3})
+    out = scene.variant_config(cfg, {"height": 12, "kappa": 1e3})
     assert out["height"] == 12 and out["width"] == 40 and out["contact"]["kappa"] == 1e3
     assert out["integration"]["n_c"] == 50 and cfg["height"] == 20 and cfg["contact"]["kappa"] == 1e4
