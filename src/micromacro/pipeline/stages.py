@@ -16,13 +16,12 @@ from ..io.atomic import atomic_h5, atomic_path, write_json
 from ..io.provenance import attach, provenance
 from ..progress import get_logger
 from ..runner import clear_checkpoint, write_run
+from ..scenes import SCENES
 from ..scenes.base import resolve
 from .common import perf, read_provenance, read_scene, stage_seed
 
 
 def _scene(wildcards):
-    from ..scenes import SCENES
-
     return SCENES[wildcards["scene"]]
 
 
