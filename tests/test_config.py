@@ -40,6 +40,33 @@ def test_bad_config_names_the_key(bad, key):
         validate(bad)
 
 
+@pytest.mark.parametrize("bad, message", [
+    ({"plane_shear": {"contact": {"mu": float("nan")}}}, "plane_shear.contact.mu: nan is not a finite number"),
+    ({"plane_shear": {"pressure": float("inf")}}, "plane_shear.pressure: inf is not a finite number"),
+    ({"inertial_shear": {"contact": {"kappa": float("-inf")}}}, "inertial_shear.contact.kappa: -inf is not a finite number"),
+    ({"plane_shear": {"velocities": [0.5, float("nan")]}}, "plane_shear.velocities.1: nan is not a finite number"),
+    ({"threads": float("nan")}, "threads: nan is not a finite number"),  # a --config threads=nan override
+])
+def test_non_finite_number_is_refused_naming_the_key(bad, message):
+    with pytest.raises(ConfigError) as err:
+        validate(bad)
+    assert str(err.value) == message
+
+
+def test_non_finite_number_in_yaml_is_refused(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("plane_shear:\n  contact:\n    mu: .nan\n")
+    with pytest.raises(ConfigError, match=r"^plane_shear\.contact\.mu: nan is not a finite number$"):
+        load(path)
+    with pytest.raises(ConfigError, match=r"^plane_shear\.velocities\.0: -inf is not a finite number$"):
+        load(None, {"plane_shear": {"velocities": [float("-inf")]}})
+
+
+def test_finite_numbers_pass():
+    config = validate({"plane_shear": {"contact": {"mu": 0.0, "kappa": 1e12}, "velocities": [1e-9, 3.0]}})
+    assert config["plane_shear"]["contact"]["mu"] == 0.0 and config["plane_shear"]["velocities"] == [1e-9, 3.0]
+
+
 def test_stage_params_hold_only_what_the_stage_reads():
     config = load(CONFIGS[0])
     packing = stage_params(config, "plane_shear", "packing")

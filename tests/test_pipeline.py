@@ -153,10 +153,12 @@ def test_lint_reports_only_the_kept_conda_advice(tmp_path):
     assert lints == {"* Specify a conda environment or container for each rule.:"}  # kept: see README, Linting
 
 
-def test_bad_config_stops_with_the_key(tmp_path):
+@pytest.mark.parametrize("value, message", [("-5", "plane_shear.contact.kappa: -5 is less than the minimum of 10"),
+                                            (".nan", "plane_shear.contact.kappa: nan is not a finite number")])
+def test_bad_config_stops_with_the_key(tmp_path, value, message):
     bad = tmp_path / "bad.yaml"
-    bad.write_text("plane_shear:\n  contact:\n    kappa: -5\n")
+    bad.write_text(f"plane_shear:\n  contact:\n    kappa: {value}\n")
     proc = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path),
                            "-n", "--configfile", str(bad)], capture_output=True, text=True, timeout=300)
     assert proc.returncode != 0
-    assert "plane_shear.contact.kappa" in proc.stdout + proc.stderr
+    assert message in proc.stdout + proc.stderr

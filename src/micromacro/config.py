@@ -1,11 +1,13 @@
 """Study configuration: load, fill defaults, validate against ``config/schema.yaml``.
 
 The Snakefile calls :func:`validate` on Snakemake's ``config``; tests and the
-command line call :func:`load`. A wrong key, type or range raises
-:class:`ConfigError` whose message starts with the dotted path of the key
-(``plane_shear.contact.kappa: 1 is less than the minimum of 10``).
+command line call :func:`load`. A wrong key, type or range, or a NaN or infinite
+number anywhere, raises :class:`ConfigError` whose message starts with the dotted
+path of the key (``plane_shear.contact.kappa: 1 is less than the minimum of 10``,
+``plane_shear.contact.mu: nan is not a finite number``).
 """
 import copy
+import math
 from pathlib import Path
 
 import jsonschema
@@ -50,20 +52,43 @@ def _with_defaults(validator_class):
     return jsonschema.validators.extend(validator_class, {"properties": properties})
 
 
+def _dotted(path):
+    """The dotted key path of a config value (list items by index: ``plane_shear.velocities.0``)."""
+    return ".".join(str(p) for p in path) or "<top level>"
+
+
+def _non_finite(node, path=()):
+    """(path, value) of every NaN or infinite number in ``node``, through nested dicts and lists.
+
+    The schema's ranges cannot refuse them: NaN fails no comparison, and +-inf passes one-sided bounds.
+    """
+    if isinstance(node, float) and not math.isfinite(node):
+        yield path, node
+    elif isinstance(node, dict):
+        for key, value in node.items():
+            yield from _non_finite(value, path + (key,))
+    elif isinstance(node, list):
+        for k, value in enumerate(node):
+            yield from _non_finite(value, path + (k,))
+
+
 def validate(config):
     """Fill defaults into ``config`` (in place) and validate it; returns it.
 
     Raises
     ------
     ConfigError
-        naming the offending key's dotted path, for the first error found.
+        naming the offending key's dotted path, for the first error found
+        (a non-finite number before any schema error).
     """
+    for path, value in _non_finite(config):
+        raise ConfigError(f"{_dotted(path)}: {value} is not a finite number")
     schema = _schema()
     validator = _with_defaults(jsonschema.Draft202012Validator)(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: list(e.absolute_path))
     if errors:
         err = errors[0]
-        key = ".".join(str(p) for p in err.absolute_path) or "<top level>"
+        key = _dotted(err.absolute_path)
         if err.validator == "additionalProperties":
             key = key if key != "<top level>" else "config"
         raise ConfigError(f"{key}: {err.message}")

@@ -10,7 +10,6 @@ Heavy rules also write a ``*.perf.json`` beside their artifact (wall time,
 steps, particle-steps/s, threads): measured quantities that differ between
 two runs, kept out of the artifacts so that those rebuild byte for byte.
 """
-import json
 import sys
 import time
 import traceback
@@ -18,8 +17,9 @@ import traceback
 import numpy as np
 
 from .io import runfile
+from .io.artifact import open_h5, read_json
 from .io.atomic import atomic_h5, atomic_path, create_dataset, write_json
-from .io.provenance import attach, config_hash, provenance
+from .io.provenance import attach, config_hash, provenance, read as read_provenance
 from .progress import Progress, get_logger
 from .runner import clear_checkpoint, drive, write_run
 
@@ -77,10 +77,16 @@ def _seed(master, *keys):
 # --------------------------------------------------------------------- S1: plane shear
 def _provenance_of(path):
     """The provenance record of an HDF5 artifact (dict)."""
-    import h5py
+    with open_h5(path) as h5:
+        return read_provenance(h5)
 
-    with h5py.File(path, "r") as h5:
-        return json.loads(h5.attrs["provenance"])
+
+def _steady_fields(path):
+    """The time-averaged profile of a fields artifact and the start of its steady window (s)."""
+    from . import cg
+
+    with open_h5(path) as h5:
+        return cg.fields_from_h5(h5["profile"]), read_provenance(h5)["stats"]["t_from"]
 
 
 @rule
@@ -178,10 +184,8 @@ def plane_shear_fields(inputs, outputs, params, wildcards, log=None, threads=1):
 @rule
 def plane_shear_rheology(inputs, outputs, params, wildcards, log=None, threads=1):
     """Steady μ′, μ_e, μ* and I of every run in one table, each friction fitted with μ(I) (seed 002 table 2)."""
-    import h5py
     import pandas as pd
 
-    from . import cg
     from .fits import fit
     from .scenes import plane_shear as ps
 
@@ -190,12 +194,9 @@ def plane_shear_rheology(inputs, outputs, params, wildcards, log=None, threads=1
     scene_d, opts = cfg["grains"]["diameter"], cfg["coarse_grain"]
     rows = []
     for fields_path, run_path in zip(inputs["fields"], inputs["runs"]):
-        with h5py.File(run_path, "r") as h5:
-            meta = json.loads(h5.attrs["provenance"])
+        meta = _provenance_of(run_path)
         scene = ps.PlaneShear.from_config(meta["params"]["scene"])
-        with h5py.File(fields_path, "r") as h5:
-            fields = cg.fields_from_h5(h5["profile"])
-            t_from = json.loads(h5.attrs["provenance"])["stats"]["t_from"]
+        fields, t_from = _steady_fields(fields_path)
         snapshots = runfile.read_snapshots(run_path, t_min=t_from)
         bulk = ps.bulk_mask(fields.grid["y"], snapshots, 3 * opts["width"] * scene_d + scene_d)
         row = {"V_s": meta["stats"]["paper_velocity"]}
@@ -466,10 +467,8 @@ def inertial_shear_fields(inputs, outputs, params, wildcards, log=None, threads=
 @rule
 def inertial_shear_steady(inputs, outputs, params, wildcards, log=None, threads=1):
     """Steady rheology and microstructure of every S2 run, the fits of eqs. 10–11, and table 1."""
-    import h5py
     import pandas as pd
 
-    from . import cg
     from .fits import fit
     from .scenes import inertial_shear as s2
 
@@ -477,12 +476,9 @@ def inertial_shear_steady(inputs, outputs, params, wildcards, log=None, threads=
     opts = params["scene"]["coarse_grain"]
     rows = []
     for fields_path, run_path in zip(inputs["fields"], inputs["runs"]):
-        with h5py.File(run_path, "r") as h5:
-            meta = json.loads(h5.attrs["provenance"])
+        meta = _provenance_of(run_path)
         scene = s2.InertialShear.from_config(meta["params"]["scene"])
-        with h5py.File(fields_path, "r") as h5:
-            fields = cg.fields_from_h5(h5["profile"])
-            t_from = json.loads(h5.attrs["provenance"])["stats"]["t_from"]
+        fields, t_from = _steady_fields(fields_path)
         snapshots = runfile.read_snapshots(run_path, t_min=t_from)
         row = {"I_nominal": meta["stats"]["inertial_number"]}
         row.update(s2.steady_state(snapshots, fields, scene, opts["blocks"]))
@@ -513,17 +509,9 @@ def inertial_shear_compare(inputs, outputs, params, wildcards, log=None, threads
 
     from .scenes import inertial_shear as s2
 
-    with open(inputs["fits"]) as fh:
-        fits = json.load(fh)["fits"]
-    with open(inputs["rcp"]) as fh:
-        rcp = json.load(fh)
-    probes, rigid = [], []
-    for path in inputs["probes"]:
-        with open(path) as fh:
-            probes.append(json.load(fh))
-    for path in inputs.get("rigid", []):
-        with open(path) as fh:
-            rigid.append(json.load(fh))
+    fits, rcp = read_json(inputs["fits"])["fits"], read_json(inputs["rcp"])
+    probes = [read_json(path) for path in inputs["probes"]]
+    rigid = [read_json(path) for path in inputs.get("rigid", [])]
     table = s2.compare_with_paper(pd.read_csv(inputs["table"]), fits, rcp, probes, _s2_reference(params), rigid)
     with atomic_path(outputs["table"]) as tmp:
         table.to_csv(tmp, index=False, float_format="%.6g")
@@ -651,17 +639,15 @@ def plane_shear_cost(inputs, outputs, params, wildcards, log=None, threads=1):
 @rule
 def s1_vs_paper(inputs, outputs, params, wildcards, log=None, threads=1):
     """``results/tables/s1_vs_paper.csv``: every number of REFERENCE §S1 beside the measured one."""
-    import h5py
     import pandas as pd
 
     from .scenes import plane_shear as ps
 
     cfg = params["scene"]
-    with h5py.File(inputs["transient"], "r") as h5:
+    with open_h5(inputs["transient"]) as h5:
         series = {k: v[()] for k, v in h5["series"].items()}
-        stages = json.loads(h5.attrs["provenance"])["stats"]
-    with open(inputs["fits"]) as fh:
-        fits = json.load(fh)["fits"]
+        stages = read_provenance(h5)["stats"]
+    fits = read_json(inputs["fits"])["fits"]
     t_from = cfg["coarse_grain"]["steady_from"] * series["t"][-1]
     rows = ps.compare_with_paper(series, stages, pd.read_csv(inputs["table"]), fits, cfg["height"], t_from)
     with atomic_path(outputs["table"]) as tmp:

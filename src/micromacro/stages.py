@@ -8,10 +8,11 @@ The README's cost figures come from this output.
 """
 import argparse
 import csv
-import json
 import sys
 from collections import defaultdict
 from pathlib import Path
+
+from .io.artifact import read_json
 
 
 def _key(parts, suffix):
@@ -33,7 +34,7 @@ def collect(results):
         entry["cpu"] += float(row.get("cpu_time") or 0.0)
     for perf in sorted(results.rglob("*.perf.json")):
         key = _key(perf.relative_to(results).parts, ".perf.json")
-        record = json.loads(perf.read_text())
+        record = read_json(perf)
         entry = table[key]
         entry["particle_steps"] += record["steps"] * record["particles"]
         entry["sim_wall"] += record["wall_time_s"]

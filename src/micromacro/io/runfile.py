@@ -6,11 +6,12 @@ A run file holds ``/particles/{radius, mass, group}`` (constant over the run),
 ``/snapshots/<k>/contacts/{i, j, branch, normal, force, fn, ft, point, overlap}``,
 and the box in the root attributes ``box_lo``, ``box_hi``, ``periodic``.
 Writers take an open ``h5py`` file (opened by :func:`micromacro.io.atomic.atomic_h5`);
-readers return :class:`~micromacro.io.snapshot.Snapshot` objects.
+readers open the path with :func:`micromacro.io.artifact.open_h5` (an unreadable
+file is named) and return :class:`~micromacro.io.snapshot.Snapshot` objects.
 """
-import h5py
 import numpy as np
 
+from .artifact import open_h5
 from .atomic import create_dataset
 from .snapshot import Contacts, Snapshot
 
@@ -54,14 +55,14 @@ def write_snapshot(h5, k, snapshot):
 
 def snapshot_times(path):
     """Times (s) of the snapshots of a run file, in order."""
-    with h5py.File(path, "r") as h5:
+    with open_h5(path) as h5:
         return np.array([g.attrs["t"] for g in h5["snapshots"].values()])
 
 
 def read_snapshots(path, t_min=-np.inf, t_max=np.inf):
     """Snapshots of a run (or packing) file with ``t_min <= t <= t_max``, in time order."""
     out = []
-    with h5py.File(path, "r") as h5:
+    with open_h5(path) as h5:
         const = {name: h5["particles"][name][()] for name in PARTICLE_FIELDS}
         box = dict(
             box_lo=h5.attrs["box_lo"], box_hi=h5.attrs["box_hi"], periodic=h5.attrs["periodic"],
@@ -87,5 +88,5 @@ def read_last_snapshot(path):
 
 def read_series(path):
     """The ``/series`` of a run file as a dict of arrays."""
-    with h5py.File(path, "r") as h5:
+    with open_h5(path) as h5:
         return {name: ds[()] for name, ds in h5["series"].items()}
