@@ -225,8 +225,8 @@ def _plane_shear_transient(scene, snapshots, run_series, velocity, opts):
     grid = ps.profile_grid(snapshots, scene.d, opts["spacing"])
     edges = ps.layer_edges(snapshots[-1], scene.d)
     rows, profiles, layers = [], [], []
-    for snap in snapshots:
-        scalars, prof, lay = ps.transient_state(snap, scene, velocity, grid, edges, opts)
+    for previous, snap in zip([None] + snapshots[:-1], snapshots):
+        scalars, prof, lay = ps.transient_state(snap, previous, scene, velocity, grid, edges, opts)
         rows.append(scalars)
         profiles.append(prof)
         layers.append(lay)

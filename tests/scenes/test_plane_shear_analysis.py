@@ -34,17 +34,34 @@ def test_layers_and_flowing_fraction_of_a_known_profile():
     assert ps.flowing_fraction(np.array([np.nan, 1.0]), 1.0) == 0.5
 
 
+def test_layer_drift_is_the_mean_displacement_over_the_interval():
+    """Grains of the upper half move +0.3 across the periodic seam in 0.5 s (0.6/s); vibrations do not count."""
+    before = _column(lambda y: np.zeros_like(y))
+    upper = (before.group < 0) & (before.x[:, 1] > 5.0)
+    before.x[upper, 0] = 4.9
+    after_x = before.x.copy()
+    after_x[upper, 0] = 4.9 + 0.3 - 10.0  # crossed the seam at x = 5 (width 10): wrapped to -4.8
+    after = Snapshot(**{**before.__dict__, "t": 0.5, "x": after_x, "v": np.full_like(before.v, 7.0)})
+    edges = ps.layer_edges(before, 1.0)
+    drift = ps.layer_drift(before, after, edges, 10.0)
+    assert np.allclose(drift, np.where(edges[:-1] > 5.0, 0.6, 0.0))  # layer k holds the grain at y = k + 1
+
+
 def test_stage_detection_on_a_synthetic_history():
-    """DH_F reaches 1 at t = 2; then ε̇ = 1 − 0.6 exp(−(t − 2)/τ) with noise: S from 2 + τ ln(0.6/0.05)."""
+    """DH_F reaches 1 at t = 2; ε̇ = 1 − exp(−(t/τ)^β) with noise: S from τ (ln 20)^(1/β), whatever t_T is."""
     t = np.linspace(0, 30, 601)
-    dh_f = np.minimum(t / 2.0, 1.0)
-    tau = 4.0
-    exx = np.where(t < 2, 0.2 * t, 1 - 0.6 * np.exp(-(t - 2) / tau))
-    exx += np.random.default_rng(0).normal(0, 0.03, t.size)
-    stages = ps.detect_stages(t, dh_f, exx)
+    tau, beta = 4.0, 0.8
+    exx = 1 - np.exp(-((t / tau) ** beta)) + np.random.default_rng(0).normal(0, 0.03, t.size)
+    t_S = tau * np.log(20.0) ** (1 / beta)
+    stages = ps.detect_stages(t, np.minimum(t / 2.0, 1.0), exx)
     assert stages["t_T"] == pytest.approx(2.0, abs=0.05)
-    assert stages["t_S"] == pytest.approx(2 + tau * np.log(0.6 / 0.05), rel=0.1)
+    assert stages["t_S"] == pytest.approx(t_S, rel=0.1) and 0 < stages["t_S_err"] < 0.1 * t_S
+    assert abs(stages["t_S"] - t_S) < 3 * stages["t_S_err"]
     assert stages["ordered"] and stages["plateau"] == pytest.approx(1.0, abs=0.01)
+    assert stages["beta"] == pytest.approx(beta, abs=0.1)
+    # the flow reaching the bottom only after the rate has settled: the same t_S, and the order fails
+    late = ps.detect_stages(t, np.where(t >= 25.0, 1.0, 0.5), exx)
+    assert late["t_T"] == pytest.approx(25.0, abs=0.05) and late["t_S"] == stages["t_S"] and not late["ordered"]
 
 
 def test_stage_detection_reports_missing_stages():
@@ -83,11 +100,16 @@ def test_compare_with_paper_covers_the_reference_numbers():
     # constant series: the initial values are the steady ones, and mu' never exceeds mu_e
     assert decided["miss"] == ["Z initial (indicative 10 %)", "B_f^s initial (indicative 0.03)", "a_c initial",
                                "fraction of T+A snapshots with mu' > mu_e (indicative 0.5)"]
-    # within their bounds, but a single snapshot or a fit without standard errors has no uncertainty
-    assert decided["inconclusive"] == ["a_n initial", "a_t initial"] + [
+    # within their bounds, but a single run, a single snapshot or a fit without standard errors has no uncertainty
+    assert decided["inconclusive"] == ["t_T x (96 d/H)^2 (s; one run, scatter not estimated)",
+                                       "t_S x (96 d/H)^2 (s)", "a_n initial", "a_t initial"] + [
         q for q in rows["quantity"] if q.startswith("table 2")]
-    scaled = rows.set_index("quantity").loc["t_T x (96 d/H)^2 (s)", "measured"]
+    scaled = rows.set_index("quantity").loc["t_T x (96 d/H)^2 (s; one run, scatter not estimated)", "measured"]
     assert scaled == pytest.approx(0.4 * 16)
+    disordered = pd.DataFrame(ps.compare_with_paper(series, dict(stages, t_S_err=0.01, ordered=False), steady, fits,
+                                                    24.0, 1.0)).set_index("quantity")["verdict"]
+    assert disordered["stages ordered T < A < S (1 = yes; each from its own criterion)"] == "miss"
+    assert disordered["t_S x (96 d/H)^2 (s)"] == "agree"  # 22.4 ± 0.16 against 27 ± 8.1
     # one equivalent-shear-rate row per velocity, and their mean
     exx = rows[rows["quantity"].str.startswith("exx_rate steady at V_s")]
     assert list(exx["measured"]) == [0.97, 1.0, 1.03]

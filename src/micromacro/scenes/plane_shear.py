@@ -295,8 +295,12 @@ def _block_error(values, n_blocks=5):
 # --------------------------------------------------------------------- transient (seed 002 §3–5)
 #: Flowing-layer threshold: a layer flows when its mean V_x exceeds this fraction of V (seed 002 §3.1).
 FLOW_THRESHOLD = 0.01
-#: Steady (S) stage: the fitted ε̇ᵉₓₓ relaxation is within this fraction of its plateau.
+#: Steady (S) stage: the fitted ε̇ᵉₓₓ rise is within this fraction of its plateau.
 STEADY_TOLERANCE = 0.05
+#: Bound on the stage times scaled to the paper's H = 96 d by (96 d/H)² (relative): the diffusive scaling
+#: ignores the rough plates' boundary layers (≈ 1.5 d each), which make the gap that momentum crosses
+#: uncertain by ±15 % at H = 20 d, the time by ±30 % (docs/s1.md).
+STAGE_TIME_BOUND = 0.3
 
 #: Per-snapshot scalars of :func:`transient_state`, with units.
 TRANSIENT_SCALARS = {
@@ -333,54 +337,74 @@ def flowing_fraction(layer_vx, plate_velocity, threshold=FLOW_THRESHOLD):
     return float(np.mean(np.nan_to_num(layer_vx, nan=0.0) > threshold * plate_velocity))
 
 
+def layer_drift(previous, snapshot, edges, length):
+    """Layer-mean Vₓ (m/s) over the interval since ``previous``: the mean x-displacement of the free grains
+    of each layer of ``edges`` (layers by their height in ``previous``; minimum image across the periodic
+    width ``length``, m) divided by the interval. Unlike the instantaneous velocities, it does not count the
+    grains' vibrations as flow, which at a scaled plate velocity are as large as the 1 % threshold."""
+    dx = snapshot.x[:, 0] - previous.x[:, 0]
+    dx -= length * np.round(dx / length)
+    return layer_means(previous, edges, dx / (snapshot.t - previous.t))
+
+
 def detect_stages(t, dh_f, exx_rate, tolerance=STEADY_TOLERANCE):
-    """Stage boundaries of the transient from the data (seed 002 §3.1).
+    """Stage boundaries of the transient, each from its own criterion (seed 002 §3.1).
 
     - end of transmission (T → A): the first time the flowing region spans the cell, DH_F = 1;
-    - start of stabilisation (A → S): after t_T, ε̇ᵉₓₓ(t) is fitted (least squares) with the
-      relaxation ε̇_∞ − (ε̇_∞ − ε̇_T) exp(−(t − t_T)/τ); S starts when the fitted curve comes
-      within ``tolerance`` of ε̇_∞: t_S = t_T + τ ln(|ε̇_∞ − ε̇_T| / (tolerance · ε̇_∞)), or t_T
-      if it starts within. Fitting, rather than thresholding the noisy record, keeps the
-      fluctuations of a small cell from moving t_S.
+    - start of stabilisation (S): ε̇ᵉₓₓ(t) over the whole record is fitted (least squares) with
+      ε̇_∞ [1 − exp(−(t/τ)^β)]; S starts when the fitted curve comes within ``tolerance`` of ε̇_∞:
+      t_S = τ (ln 1/tolerance)^(1/β). Fitting, rather than thresholding the noisy record, keeps
+      the fluctuations of a small cell from moving t_S; its standard error ``t_S_err`` follows
+      from the fit's covariance. Neither time is built from the other, so the order T < S is a
+      finding, not a construction.
 
     Returns
     -------
     dict
-        ``t_T``, ``t_S`` (s; NaN when not reached within the record), ``plateau`` (fitted ε̇_∞),
-        ``tau`` (s), ``ordered`` (0 < t_T ≤ t_S).
+        ``t_T``, ``t_S``, ``t_S_err`` (s; NaN when not reached within the record), ``plateau``
+        (fitted ε̇_∞), ``tau`` (s), ``beta``, ``ordered`` (0 < t_T < t_S, both reached).
     """
     from scipy.optimize import curve_fit
 
     t, dh_f, exx_rate = (np.asarray(a, dtype=float) for a in (t, dh_f, exx_rate))
     full = np.nonzero(dh_f >= 1.0)[0]
-    out = {"t_T": np.nan, "t_S": np.nan, "plateau": np.nan, "tau": np.nan, "ordered": False}
-    if not full.size or t.size - full[0] < 4:
+    t_T = float(t[full[0]]) if full.size else np.nan
+    out = {"t_T": t_T, "t_S": np.nan, "t_S_err": np.nan, "plateau": np.nan, "tau": np.nan, "beta": np.nan,
+           "ordered": False}
+    if t.size < 6:
         return out
-    t_T = float(t[full[0]])
-    tt, ee = t[full[0]:] - t_T, exx_rate[full[0]:]
 
-    def relaxation(x, e_inf, e_0, tau):
-        return e_inf - (e_inf - e_0) * np.exp(-x / tau)
+    def rise(x, e_inf, tau, beta):
+        return e_inf * (1.0 - np.exp(-((x / tau) ** beta)))
 
-    guess = (ee[-max(1, ee.size // 4):].mean(), ee[: max(1, ee.size // 10)].mean(), max(tt[-1] / 3, 1e-12))
+    late = exx_rate[-max(1, t.size // 4):].mean()
+    half = t[np.argmax(exx_rate >= 0.5 * late)] if np.any(exx_rate >= 0.5 * late) else t[-1] / 2
+    guess = (max(late, 1e-6), max(half / np.log(2.0), 1e-9 * t[-1] + 1e-300), 1.0)
     try:
-        (e_inf, e_0, tau), _ = curve_fit(relaxation, tt, ee, p0=guess, bounds=([0, -np.inf, 1e-9 * tt[-1] + 1e-300],
-                                                                              [np.inf, np.inf, np.inf]))
+        popt, cov = curve_fit(rise, t, exx_rate, p0=guess,
+                              bounds=([0.0, 1e-9 * t[-1] + 1e-300, 0.2], [np.inf, np.inf, 5.0]))
     except RuntimeError:
-        return dict(out, t_T=t_T)
-    gap = abs(e_inf - e_0) / (tolerance * e_inf)
-    t_S = t_T + (tau * np.log(gap) if gap > 1 else 0.0)
-    t_S = float(t_S) if t_S <= t[-1] else np.nan
-    return {"t_T": t_T, "t_S": t_S, "plateau": float(e_inf), "tau": float(tau),
-            "ordered": bool(np.isfinite(t_S) and 0 < t_T <= t_S)}
+        return out
+    e_inf, tau, beta = (float(v) for v in popt)
+    log_tol = np.log(1.0 / tolerance)
+    t_S = tau * log_tol ** (1.0 / beta)
+    grad = np.array([0.0, t_S / tau, -t_S * np.log(log_tol) / beta**2])  # d t_S / d (e_inf, tau, beta)
+    t_S_err = float(np.sqrt(grad @ cov @ grad)) if np.all(np.isfinite(cov)) else np.nan
+    if t_S > t[-1]:
+        t_S, t_S_err = np.nan, np.nan
+    return {"t_T": t_T, "t_S": float(t_S), "t_S_err": t_S_err, "plateau": e_inf, "tau": tau, "beta": beta,
+            "ordered": bool(np.isfinite(t_T) and np.isfinite(t_S) and 0 < t_T < t_S)}
 
 
-def transient_state(snapshot, scene, plate_velocity, grid, edges, opts):
+def transient_state(snapshot, previous, scene, plate_velocity, grid, edges, opts):
     """Scalars and profiles of one snapshot of the transient (seed 002 eqs. 2–7, figs. 2–8).
 
     Parameters
     ----------
     snapshot : Snapshot
+    previous : Snapshot or None
+        The snapshot before (None for the first): layer velocities are means over the interval
+        between the two (:func:`layer_drift`), the first snapshot's the instantaneous ones.
     scene : PlaneShear
     plate_velocity : float
         V of this cell (m/s).
@@ -404,7 +428,8 @@ def transient_state(snapshot, scene, plate_velocity, grid, edges, opts):
         ``vx``, ``vy`` (m/s), ``P`` = σ_yy(y) (Pa), ``gdot`` = ∂Vₓ/∂y (1/s) and the local
         I(y) = |∂Vₓ/∂y| d / sqrt(P(y)/ρ) (eq. 7).
     layers : ndarray [layers]
-        Layer-mean Vₓ (m/s) in the layers of ``edges``.
+        Layer-mean Vₓ (m/s) in the layers of ``edges`` over the interval since ``previous``; DH_F
+        counts the layers where it exceeds 1 % of V.
     """
     from .. import cg
     from ..micro import anisotropy_tensor, coordination, strong_weak
@@ -419,7 +444,10 @@ def transient_state(snapshot, scene, plate_velocity, grid, edges, opts):
     gdot = fields.data["velocity_gradient"][:, 0, 1]
     pressure = sigma[:, 1, 1]
     inertial = np.abs(gdot) * d / np.sqrt(np.maximum(pressure, 1e-12 * scene.pressure) / scene.density)
-    layers = layer_means(snapshot, edges, snapshot.v[:, 0])
+    if previous is None:
+        layers = layer_means(snapshot, edges, snapshot.v[:, 0])
+    else:
+        layers = layer_drift(previous, snapshot, edges, snapshot.box_hi[0] - snapshot.box_lo[0])
     net, aniso = strong_weak(snapshot), anisotropy_tensor(snapshot)
     scalars = {
         "t": snapshot.t, "exx_rate": 2 * snapshot.v[free, 0].mean() / plate_velocity, "gap": plate_gap(snapshot),
@@ -521,11 +549,15 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
     mean_exx = steady["exx_rate"].mean()
     rows.append(comparison_row("exx_rate steady, mean over the V_s", 1.0, mean_exx,
                      np.sqrt(np.sum(steady["exx_rate_err"] ** 2)) / len(steady), bound=0.05))
+    t_S_err = stages.get("t_S_err", np.nan)
     rows += [comparison_row("t_T (s), T ends at DH_F = 1", 6.5, stages["t_T"]),
-             comparison_row("t_T x (96 d/H)^2 (s)", 6.5, stages["t_T"] * scale),
-             comparison_row("t_S (s), S starts", 27.0, stages["t_S"]),
-             comparison_row("t_S x (96 d/H)^2 (s)", 27.0, stages["t_S"] * scale),
-             comparison_row("stages ordered T < A < S (1 = yes)", 1.0, float(stages["ordered"]), 0.0, bound=0.0)]
+             comparison_row("t_T x (96 d/H)^2 (s; one run, scatter not estimated)", 6.5, stages["t_T"] * scale,
+                            bound=STAGE_TIME_BOUND, relative=True),
+             comparison_row("t_S (s), S starts", 27.0, stages["t_S"], t_S_err),
+             comparison_row("t_S x (96 d/H)^2 (s)", 27.0, stages["t_S"] * scale, t_S_err * scale,
+                            bound=STAGE_TIME_BOUND, relative=True),
+             comparison_row("stages ordered T < A < S (1 = yes; each from its own criterion)", 1.0,
+                            float(stages["ordered"]), 0.0, bound=0.0)]
     eps, eps_err = m("eps_yy")
     rows.append(comparison_row("eps_yy steady (indicative bound 50 %)", 0.05, eps, eps_err, bound=0.5, relative=True))
     rows.append(comparison_row("Z initial (indicative 10 %)", 3.6, s["Z"][0], bound=0.1, relative=True))
