@@ -91,6 +91,9 @@ def test_compare_with_paper_covers_the_reference_numbers():
                            "exx_rate": [0.97, 1.0, 1.03]})
     for key in ("a_c", "a_n", "a_t", "I", "mu_e", "exx_rate"):
         steady[key + "_err"] = 0.0
+    # a run faster than the paper's fastest widens the fits' I range but is not held to the paper's ranges
+    steady = pd.concat([steady, pd.DataFrame([dict(steady.iloc[-1], V_s=6.0, I=0.4, a_c=0.9, mu_e=0.9)])],
+                       ignore_index=True)
     fits = {name: {"params": {k: {"value": v, "stderr": None} for k, v in zip(("mu_s", "mu_2", "I0"), p)},
                    "reliable": True, "why": []}
             for name, p in ps.PAPER_TABLE2.items()}
@@ -112,8 +115,10 @@ def test_compare_with_paper_covers_the_reference_numbers():
     assert disordered["t_S x (96 d/H)^2 (s)"] == "agree"  # 22.4 ± 0.16 against 27 ± 8.1
     # one equivalent-shear-rate row per velocity, and their mean
     exx = rows[rows["quantity"].str.startswith("exx_rate steady at V_s")]
-    assert list(exx["measured"]) == [0.97, 1.0, 1.03]
-    assert rows.set_index("quantity").loc["exx_rate steady, mean over the V_s", "measured"] == pytest.approx(1.0)
+    assert list(exx["measured"]) == [0.97, 1.0, 1.03, 1.03]
+    assert rows.set_index("quantity").loc["a_c steady at highest I", "measured"] == 0.47
+    assert not rows["quantity"].str.contains("V_s = 6\\)").any()  # no table-2 curve row beyond the paper's range
+    assert rows.set_index("quantity").loc["exx_rate steady, mean over the V_s", "measured"] == pytest.approx(1.0075)
     assert (rows["quantity"].str.startswith("table 2")).sum() == 9
     # the same numbers from an unreliable fit fail, and the row says why
     fits["mu_e"] = dict(fits["mu_e"], reliable=False, why=["5 points for 3 free parameters"])

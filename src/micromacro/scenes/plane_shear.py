@@ -51,6 +51,9 @@ from ..cg.average import block_stats
 from ..fits.report import unreliable_note
 from ..packing import BOTTOM, TOP
 PAPER_HEIGHT = 96.0  # H/d of seed 002's cell, the reference of the velocity scaling
+#: Seed 002's fastest plate (m/s): its anisotropy range and table-2 curve hold for V_s ≤ 2.5 (I ≤ 0.17);
+#: faster runs here only widen the I range that the μ(I) fits see.
+PAPER_MAX_VELOCITY = 2.5
 
 
 @dataclass(frozen=True)
@@ -569,7 +572,8 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
         rows.append(comparison_row(f"{key} initial", paper, s[key][0], bound=0.05))
     for key, paper in (("a_c", 0.32), ("a_n", 0.24), ("a_t", 0.06)):
         rows.append(comparison_row(f"{key} steady V_s = 0.5", paper, *m(key), bound=0.05))
-    lo, hi = steady.iloc[steady["I"].idxmin()], steady.iloc[steady["I"].idxmax()]
+    paper_range = steady[steady["V_s"] <= PAPER_MAX_VELOCITY].reset_index(drop=True)
+    lo, hi = paper_range.iloc[paper_range["I"].idxmin()], paper_range.iloc[paper_range["I"].idxmax()]
     for key, (p_lo, p_hi) in (("a_c", (0.34, 0.47)), ("a_n", (0.23, 0.30)), ("a_t", (0.06, 0.09))):
         rows.append(comparison_row(f"{key} steady at lowest I", p_lo, lo[key], lo[key + "_err"], bound=0.05))
         rows.append(comparison_row(f"{key} steady at highest I", p_hi, hi[key], hi[key + "_err"], bound=0.05))
@@ -587,7 +591,7 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
     rows.append(comparison_row(f"bulk I at V_s = {slow['V_s']:g} (indicative 10 %)", 0.033, slow["I"], slow.get("I_err", np.nan),
                      bound=0.1, relative=True))
     mu_law = lambda i, p: p[0] + (p[1] - p[0]) / (p[2] / i + 1)  # noqa: E731 (seed 002 eq. 8)
-    for _, r in steady.iterrows():
+    for _, r in paper_range.iterrows():
         rows.append(comparison_row(f"mu_e at I = {r['I']:.4f} (V_s = {r['V_s']:g}) vs table-2 curve", mu_law(r["I"], PAPER_TABLE2["mu_e"]),
                          r["mu_e"], r.get("mu_e_err", np.nan), bound=0.1, relative=True))
     for name, paper in PAPER_TABLE2.items():
