@@ -27,7 +27,8 @@ rule inertial_shear_steady:
     output:
         table="results/fits/inertial_shear/steady.csv",
         fits="results/fits/inertial_shear/fits.json",
-        angles="results/tables/s2_table1_angles.csv",
+        angles=report("results/tables/s2_table1_angles.csv", caption="captions/s2_table1_angles.rst",
+                      category=S2_CATEGORY),
     params:
         scene=stage_params(config, "inertial_shear", "steady"),
     log:
@@ -48,7 +49,7 @@ rule inertial_shear_compare:
         probes=expand("results/runs/inertial_shear/probes/{name}.json", name=IS_PROBES),
         rigid=expand("results/runs/inertial_shear/rigid/k{kappa}.json", kappa=IS_RIGID),
     output:
-        table="results/tables/s2_vs_paper.csv",
+        table=report("results/tables/s2_vs_paper.csv", caption="captions/s2_vs_paper.rst", category=S2_CATEGORY),
     params:
         scene=stage_params(config, "inertial_shear", "compare"),
     log:

@@ -5,6 +5,7 @@ byte for byte (perf records, logs and benchmarks are measurements and differ);
 checks the plans of the default study and of single targets, and that a bad
 config stops the workflow naming the key.
 """
+import io
 import json
 import subprocess
 import sys
@@ -13,6 +14,8 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+from docutils import nodes
+from docutils.core import publish_doctree
 
 from micromacro.io import runfile
 from micromacro.io.provenance import read
@@ -113,6 +116,45 @@ def test_report_holds_every_figure_with_its_caption(smoke_twice):
     html = (Path(smoke_twice[0]) / "results" / "report.html").read_text(errors="replace")
     for figure in (Path(smoke_twice[0]) / "results" / "figures").glob("*.png"):
         assert figure.name in html
+
+
+CAPTIONS = ROOT / "rules" / "captions"
+
+
+def caption_problems(path):
+    """docutils' warnings and errors (level >= 2) on caption ``path``: what the report would print in its place."""
+    doc = publish_doctree(path.read_text(), source_path=path.name,
+                          settings_overrides={"report_level": 2, "halt_level": 5, "warning_stream": io.StringIO()})
+    # parsing leaves its messages in the tree, the transforms (substitutions, references) beside it
+    return [m.astext() for m in [*doc.findall(nodes.system_message), *doc.transform_messages] if m["level"] >= 2]
+
+
+def test_every_report_caption_is_clean_restructuredtext():
+    problems = {p.name: caption_problems(p) for p in sorted(CAPTIONS.glob("*.rst"))}
+    assert problems and not any(problems.values()), {name: found for name, found in problems.items() if found}
+
+
+def report_entry(html, path):
+    """The record (name, caption, data, ...) of result ``path`` in a Snakemake report; None when it is not there."""
+    key = json.dumps(path) + ": {"
+    at = html.find(key)
+    return None if at < 0 else json.JSONDecoder().raw_decode(html, at + len(key) - 1)[0]
+
+
+def test_report_renders_every_caption_beside_every_figure_and_table(smoke_twice, tmp_path):
+    snakemake(smoke_twice[0], "--report", str(tmp_path / "report.html"))  # .html: one file (.zip: a folder)
+    html = (tmp_path / "report.html").read_text()
+    # what docutils writes in place of a caption it cannot render:
+    # "System Message: ERROR/3 (...) Undefined substitution referenced: ..."
+    for marker in ("System Message", "Undefined substitution", "ERROR/", "WARNING/"):
+        assert marker not in html, marker
+    results = Path(smoke_twice[0]) / "results"
+    shown = [*results.glob("figures/*.png"), *results.glob("tables/*.csv")]
+    assert {p.parent.name for p in shown} == {"figures", "tables"}
+    for path in shown:
+        entry = report_entry(html, str(path.relative_to(smoke_twice[0])))
+        opening = " ".join((CAPTIONS / f"{path.stem}.rst").read_text().split()[:5])
+        assert entry is not None and " ".join(entry["caption"].split()).startswith(f"<p>{opening}"), path.name
 
 
 def test_slurm_profile_plans_the_paper_scale(tmp_path):
