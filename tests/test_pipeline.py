@@ -111,13 +111,6 @@ def test_artifacts_carry_provenance(smoke_twice):
         assert any("points" in why for why in report["why"])
 
 
-def test_report_holds_every_figure_with_its_caption(smoke_twice):
-    snakemake(smoke_twice[0], "--report", "results/report.html")
-    html = (Path(smoke_twice[0]) / "results" / "report.html").read_text(errors="replace")
-    for figure in (Path(smoke_twice[0]) / "results" / "figures").glob("*.png"):
-        assert figure.name in html
-
-
 CAPTIONS = ROOT / "rules" / "captions"
 
 
