@@ -21,6 +21,13 @@ STEADY_ANISOTROPY = {"a_c": 0.32, "a_n": 0.24, "a_t": 0.06}
 #: Steady anisotropies at the lowest and highest I of the paper's range (fig. 13b), and that range of I.
 ANISOTROPY_RANGE = {"a_c": (0.34, 0.47), "a_n": (0.23, 0.30), "a_t": (0.06, 0.09)}
 I_RANGE = (0.033, 0.133)
+#: Seed 002's fastest plate (m/s): its anisotropy range and table-2 curve hold for V_s ≤ 2.5 (I ≤ 0.17);
+#: faster runs here only widen the I range that the μ(I) fits see.
+PAPER_MAX_VELOCITY = 2.5
+#: Bound on the stage times scaled to the paper's H = 96 d by (96 d/H)² (relative): the diffusive scaling
+#: ignores the rough plates' boundary layers (≈ 1.5 d each), which make the gap that momentum crosses
+#: uncertain by ±15 % at H = 20 d, the time by ±30 % (docs/s1.md).
+STAGE_TIME_BOUND = 0.3
 
 
 def mu_of_I(inertial, params):
@@ -64,12 +71,16 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
     mean_exx = steady["exx_rate"].mean()
     rows.append(comparison_row("exx_rate steady, mean over the V_s", 1.0, mean_exx,
                      np.sqrt(np.sum(steady["exx_rate_err"] ** 2)) / len(steady), bound=0.05))
+    t_S_err = stages.get("t_S_err", np.nan)
     t_T, t_S = STAGE_TIMES["t_T"], STAGE_TIMES["t_S"]
     rows += [comparison_row("t_T (s), T ends at DH_F = 1", t_T, stages["t_T"]),
-             comparison_row("t_T x (96 d/H)^2 (s)", t_T, stages["t_T"] * scale),
-             comparison_row("t_S (s), S starts", t_S, stages["t_S"]),
-             comparison_row("t_S x (96 d/H)^2 (s)", t_S, stages["t_S"] * scale),
-             comparison_row("stages ordered T < A < S (1 = yes)", 1.0, float(stages["ordered"]), 0.0, bound=0.0)]
+             comparison_row("t_T x (96 d/H)^2 (s; one run, scatter not estimated)", t_T, stages["t_T"] * scale,
+                            bound=STAGE_TIME_BOUND, relative=True),
+             comparison_row("t_S (s), S starts", t_S, stages["t_S"], t_S_err),
+             comparison_row("t_S x (96 d/H)^2 (s)", t_S, stages["t_S"] * scale, t_S_err * scale,
+                            bound=STAGE_TIME_BOUND, relative=True),
+             comparison_row("stages ordered T < A < S (1 = yes; each from its own criterion)", 1.0,
+                            float(stages["ordered"]), 0.0, bound=0.0)]
     eps, eps_err = m("eps_yy")
     rows.append(comparison_row("eps_yy steady (indicative bound 50 %)", 0.05, eps, eps_err, bound=0.5, relative=True))
     rows.append(comparison_row("Z initial (indicative 10 %)", 3.6, s["Z"][0], bound=0.1, relative=True))
@@ -81,7 +92,8 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
         rows.append(comparison_row(f"{key} initial", paper, s[key][0], bound=0.05))
     for key, paper in STEADY_ANISOTROPY.items():
         rows.append(comparison_row(f"{key} steady V_s = 0.5", paper, *m(key), bound=0.05))
-    lo, hi = steady.iloc[steady["I"].idxmin()], steady.iloc[steady["I"].idxmax()]
+    paper_range = steady[steady["V_s"] <= PAPER_MAX_VELOCITY].reset_index(drop=True)
+    lo, hi = paper_range.iloc[paper_range["I"].idxmin()], paper_range.iloc[paper_range["I"].idxmax()]
     for key, (p_lo, p_hi) in ANISOTROPY_RANGE.items():
         rows.append(comparison_row(f"{key} steady at lowest I", p_lo, lo[key], lo[key + "_err"], bound=0.05))
         rows.append(comparison_row(f"{key} steady at highest I", p_hi, hi[key], hi[key + "_err"], bound=0.05))
@@ -98,7 +110,7 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
     slow = steady.iloc[(steady["V_s"] - 0.5).abs().idxmin()]
     rows.append(comparison_row(f"bulk I at V_s = {slow['V_s']:g} (indicative 10 %)", I_RANGE[0], slow["I"], slow.get("I_err", np.nan),
                      bound=0.1, relative=True))
-    for _, r in steady.iterrows():
+    for _, r in paper_range.iterrows():
         rows.append(comparison_row(f"mu_e at I = {r['I']:.4f} (V_s = {r['V_s']:g}) vs table-2 curve", mu_of_I(r["I"], TABLE2["mu_e"]),
                          r["mu_e"], r.get("mu_e_err", np.nan), bound=0.1, relative=True))
     for name, paper in TABLE2.items():
@@ -115,15 +127,14 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
 def s1_vs_paper(transient, table, fits, cfg):
     """``s1_vs_paper.csv`` from the artifacts: the transient of V_s = ``transient_velocity``, the steady
     table and its μ(I) fits; ``cfg``: the ``plane_shear`` keys of the comparison (``height``, ``coarse_grain``)."""
-    import json
-
-    import h5py
     import pandas as pd
 
-    with h5py.File(transient, "r") as h5:
+    from ..io.artifact import open_h5, read_json
+    from ..io.provenance import read as read_provenance
+
+    with open_h5(transient) as h5:
         series = {k: v[()] for k, v in h5["series"].items()}
-        stages = json.loads(h5.attrs["provenance"])["stats"]
-    with open(fits) as fh:
-        reports = json.load(fh)["fits"]
+        stages = read_provenance(h5)["stats"]
+    reports = read_json(fits)["fits"]
     t_from = window_start(series["t"], cfg["coarse_grain"]["steady_from"])
     return pd.DataFrame(compare_with_paper(series, stages, pd.read_csv(table), reports, cfg["height"], t_from))

@@ -4,12 +4,11 @@ with them.
 Every number of the paper that the pipeline compares with or draws lives here; the rows of
 ``results/tables/s2_vs_paper.csv`` are decided by :func:`micromacro.analysis.verdict`.
 """
-import json
-
 import numpy as np
 
 from ..analysis import comparison_row, comparison_table
 from ..fits.report import unreliable_note
+from ..io.artifact import read_json
 
 #: Eq. 10, μ = μ₀ + a I^α, and eq. 11, ν = ν₀ − b I^β, fitted by the paper for disks.
 MU = {"mu0": 0.100, "a": 0.54, "alpha": 0.52}
@@ -154,21 +153,16 @@ def _probe_rows(probes, reference):
     return rows
 
 
-def _read(path):
-    with open(path) as fh:
-        return json.load(fh)
-
-
-def s2_vs_paper(table, fits, rcp, probes, rigid, cfg):
+def s2_vs_paper(table, fits, rcp, probes, cfg, rigid=()):
     """``s2_vs_paper.csv`` from the artifacts: the steady table, its fits, the RCP record, the probes and the
     rigid-limit repeats; ``cfg``: the ``inertial_shear`` keys naming the reference probe (``contact``,
     ``integration``)."""
     import pandas as pd
 
-    reference = {"kappa": cfg["contact"]["kappa"], "n_c": cfg["integration"]["n_c"],
-                 "restitution": cfg["contact"]["restitution"]}
-    return compare_with_paper(pd.read_csv(table), _read(fits)["fits"], _read(rcp), [_read(p) for p in probes],
-                              reference, [_read(p) for p in rigid])
+    from ..scenes.inertial_shear import reference
+
+    return compare_with_paper(pd.read_csv(table), read_json(fits)["fits"], read_json(rcp),
+                              [read_json(p) for p in probes], reference(cfg), [read_json(p) for p in rigid])
 
 
 def s2_table1_angles(table):

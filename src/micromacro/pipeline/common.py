@@ -1,9 +1,9 @@
 """What every stage function shares: stage seeds, perf records, and reading a scene back from an artifact."""
-import json
-
 import numpy as np
 
+from ..io.artifact import open_h5, read_json
 from ..io.atomic import write_json
+from ..io.provenance import read
 
 
 def stage_seed(master, *keys):
@@ -25,14 +25,20 @@ def perf(path, label, wall, steps, n_particles, threads, cpu=None):
 
 
 def read_provenance(path):
-    """The provenance record of an artifact (HDF5 attribute or JSON key) as a dict."""
+    """The provenance record of an artifact (HDF5 attribute or JSON key) as a dict; an unreadable
+    artifact is a :class:`micromacro.io.artifact.CorruptArtifact` naming it."""
     if str(path).endswith(".json"):
-        with open(path) as fh:
-            return json.load(fh)["provenance"]
-    import h5py
+        return read_json(path)["provenance"]
+    with open_h5(path) as h5:
+        return read(h5)
 
-    with h5py.File(path, "r") as h5:
-        return json.loads(h5.attrs["provenance"])
+
+def read_fields(path):
+    """The time-averaged profile of a fields artifact and the start of its steady window (s)."""
+    from .. import cg
+
+    with open_h5(path) as h5:
+        return cg.fields_from_h5(h5["profile"]), read(h5)["stats"]["t_from"]
 
 
 def read_scene(scene_class, path, **override):

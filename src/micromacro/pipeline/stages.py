@@ -18,7 +18,7 @@ from ..progress import get_logger
 from ..runner import clear_checkpoint, write_run
 from ..scenes import SCENES
 from ..scenes.base import resolve
-from .common import perf, read_provenance, read_scene, stage_seed
+from .common import perf, read_fields, read_scene, stage_seed
 
 
 def _scene(wildcards):
@@ -78,19 +78,14 @@ def fields(inputs, outputs, params, wildcards, log=None, threads=1):
 def steady(inputs, outputs, params, wildcards, log=None, threads=1):
     """The steady table of every run of a scene (one row per run, the scene's ``steady_row`` hook) and the
     fits of its constitutive laws (the scene's ``fits``)."""
-    import h5py
     import pandas as pd
-
-    from .. import cg
 
     spec = _scene(wildcards)
     logger = get_logger(f"{spec.name}_steady", log)
     rows = []
     for fields_path, run_path in zip(inputs["fields"], inputs["runs"]):
         scene, meta = read_scene(resolve(spec.scene), run_path)
-        with h5py.File(fields_path, "r") as h5:
-            profile = cg.fields_from_h5(h5["profile"])
-        t_from = read_provenance(fields_path)["stats"]["t_from"]
+        profile, t_from = read_fields(fields_path)
         snapshots = runfile.read_snapshots(run_path, t_min=t_from)
         row = spec.hook("steady_row")(scene, meta, profile, snapshots, runfile.read_series(run_path), t_from,
                                       params["scene"])

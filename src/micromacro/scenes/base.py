@@ -54,20 +54,19 @@ class Stage:
         return f"results/{folder}/{stem}{suffix}"
 
 
-def figure(name, draw, inputs, category, params=None, caption=True):
+def figure(name, draw, inputs, category, params=None):
     """The stage of figure ``name``: ``draw`` (``module:function``) of ``inputs`` into
-    ``results/figures/<name>.png`` and ``.pdf``, in the report with ``captions/<name>.rst``."""
+    ``results/figures/<name>.png`` and ``.pdf``, in the report with ``rules/captions/<name>.rst``."""
     return Stage(name, "micromacro.pipeline.stages:figure", {"figure": f"results/figures/{name}.png",
                                                               "pdf": f"results/figures/{name}.pdf"},
-                 inputs, params or {}, {"draw": draw},
-                 report=(f"captions/{name}.rst", category) if caption else None)
+                 inputs, params or {}, {"draw": draw}, report=(f"captions/{name}.rst", category))
 
 
-def table(name, build, inputs, category, params=None, caption=True):
+def table(name, build, inputs, category, params=None):
     """The stage of table ``name``: ``build`` (``module:function``, a DataFrame) of ``inputs`` into
-    ``results/tables/<name>.csv``, in the report with ``captions/<name>.rst`` when ``caption``."""
+    ``results/tables/<name>.csv``, in the report with ``rules/captions/<name>.rst``."""
     return Stage(name, "micromacro.pipeline.stages:table", {"table": f"results/tables/{name}.csv"}, inputs,
-                 params or {}, {"build": build}, report=(f"captions/{name}.rst", category) if caption else None)
+                 params or {}, {"build": build}, report=(f"captions/{name}.rst", category))
 
 
 @dataclass(frozen=True)

@@ -123,8 +123,8 @@ def stages(config):
         fig("s2_stability", "stability", {"probes": probes}, {"scene": keys["compare"]}),
         table("s2_vs_paper", "micromacro.papers.seed004:s2_vs_paper",
               {**steady, "rcp": "results/packings/inertial_shear_rcp.json", "probes": probes, "rigid": rigid},
-              CATEGORY, {"scene": keys["compare"]}, caption=False),
-        table("s2_table1_angles", "micromacro.papers.seed004:s2_table1_angles", table_only, CATEGORY, caption=False),
+              CATEGORY, {"scene": keys["compare"]}),
+        table("s2_table1_angles", "micromacro.papers.seed004:s2_table1_angles", table_only, CATEGORY),
     ]
 
 

@@ -75,8 +75,8 @@ def _transient(scene, snapshots, run_series, velocity, opts):
     grid = profile_grid(snapshots, scene.d, opts["spacing"])
     edges = an.layer_edges(snapshots[-1], scene.d)
     rows, profiles, layers = [], [], []
-    for snap in snapshots:
-        scalars, prof, lay = an.transient_state(snap, scene, velocity, grid, edges, opts)
+    for previous, snap in zip([None] + snapshots[:-1], snapshots):
+        scalars, prof, lay = an.transient_state(snap, previous, scene, velocity, grid, edges, opts)
         rows.append(scalars)
         profiles.append(prof)
         layers.append(lay)
