@@ -4,15 +4,17 @@ import re
 import pytest
 
 from micromacro import pipeline
+from micromacro.config import stage_params
 from micromacro.io import runfile
 from micromacro.io.artifact import CorruptArtifact, read_json
 from micromacro.io.atomic import atomic_h5, write_json
 from micromacro.io.provenance import provenance
+from micromacro.pipeline.common import read_fields, read_provenance
 from micromacro.runner import write_run
 from micromacro.stages import collect
 
 from .cg.snapshots import random_gas
-from .test_rules import Named, job
+from .test_rules import SMOKE, Named, job
 
 
 def unreadable(path, cause):
@@ -41,7 +43,7 @@ def test_whole_run_file_reads(run_file):
 
 
 @pytest.mark.parametrize("reader", [runfile.read_snapshots, runfile.snapshot_times, runfile.read_series,
-                                    runfile.read_last_snapshot, pipeline._provenance_of])
+                                    runfile.read_last_snapshot, read_provenance])
 def test_truncated_run_file_is_named(run_file, reader):
     assert run_file.stat().st_size > 2000
     truncate(run_file)
@@ -61,7 +63,7 @@ def test_missing_group_is_named(tmp_path):
     with atomic_h5(path) as h5:
         h5.attrs["provenance"] = "{}"
     with pytest.raises(CorruptArtifact, match=unreadable(path, ".*'profile' doesn't exist")):
-        pipeline._steady_fields(path)
+        read_fields(path)
     with pytest.raises(CorruptArtifact, match=unreadable(path, ".*'series' doesn't exist")):
         runfile.read_series(path)
 
@@ -106,9 +108,10 @@ def test_rule_on_a_truncated_input_names_rule_and_file(run_file, tmp_path):
 def test_rule_on_a_broken_json_input_names_it(tmp_path):
     fits = tmp_path / "fits.json"
     fits.write_text("{")
-    broken = job("inertial_shear_compare", input=Named(fits=str(fits), rcp=str(fits), probes=[], table="t.csv"),
-                 output=Named(table=str(tmp_path / "out.csv")))
-    with pytest.raises(pipeline.RuleError, match=f"rule inertial_shear_compare: CorruptArtifact: {re.escape(str(fits))} "
+    broken = job("s2_vs_paper", input=Named(fits=str(fits), rcp=str(fits), probes=[], table="t.csv"),
+                 output=Named(table=str(tmp_path / "out.csv")),
+                 params=Named(scene=stage_params(SMOKE, "inertial_shear", "compare")))
+    with pytest.raises(pipeline.RuleError, match=f"rule s2_vs_paper: CorruptArtifact: {re.escape(str(fits))} "
                                                  r"is unreadable \(Expecting .*\): delete it and rebuild it"):
         pipeline.run_rule(broken)
 

@@ -56,7 +56,7 @@ def test_failing_rule_names_rule_and_cause_and_logs_traceback(tmp_path):
     log = tmp_path / "rule.log"
     broken = job("fields", input=Named(run=str(tmp_path / "missing.h5")), output=Named(fields=str(tmp_path / "f.h5")),
                  params=Named(scene={}), wildcards=Named(scene="plane_shear", run="v1"), log=[str(log)])
-    with pytest.raises(pipeline.RuleError, match="rule fields: FileNotFoundError"):
+    with pytest.raises(pipeline.RuleError, match="rule fields: CorruptArtifact"):
         pipeline.run_rule(broken)
     assert "Traceback" in log.read_text()
     assert not (tmp_path / "f.h5").exists()

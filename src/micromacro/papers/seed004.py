@@ -161,8 +161,9 @@ def s2_vs_paper(table, fits, rcp, probes, cfg, rigid=()):
 
     from ..scenes.inertial_shear import reference
 
-    return compare_with_paper(pd.read_csv(table), read_json(fits)["fits"], read_json(rcp),
-                              [read_json(p) for p in probes], reference(cfg), [read_json(p) for p in rigid])
+    reports, record = read_json(fits)["fits"], read_json(rcp)
+    probes, rigid = [read_json(p) for p in probes], [read_json(p) for p in rigid]
+    return compare_with_paper(pd.read_csv(table), reports, record, probes, reference(cfg), rigid)
 
 
 def s2_table1_angles(table):
