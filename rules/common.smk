@@ -2,7 +2,7 @@
 import re
 
 from micromacro.config import stage_params
-from micromacro.scenes import SCENES, declared_stages, targets
+from micromacro.scenes import SCENES, declared_stages, is_product, targets
 
 RUNS = {name: spec.run_table(config) for name, spec in SCENES.items()}  # scene -> run name -> Run
 

@@ -1,7 +1,5 @@
 # What each scene declares (micromacro.scenes): its own stages, then its figures and tables
 # (the figure and table registry), one rule each from these two definitions.
-from micromacro.scenes import is_product
-
 for stage in declared_stages(config).values():
     if is_product(stage):
         continue

@@ -1,6 +1,7 @@
 """Figures of scene S1 (seed 002, 2D plane shear of frictional disks), named after the paper's.
 
-Each function reads artifacts (tables, fit reports, runs) and draws; none simulates.
+Each function reads artifacts (tables, fit reports, runs) and draws; none simulates or fits. The paper's
+numbers come from :mod:`micromacro.papers.seed002`.
 """
 import json
 

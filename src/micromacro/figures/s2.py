@@ -1,8 +1,9 @@
 """Figures of scene S2 (seed 004, inertial shear of frictionless disks), named after the paper's.
 
-Each function reads artifacts (the steady table, fit reports, the RCP record,
-probe records, fields and runs) and draws; none simulates. The paper's numbers
-(seed 004, disks) are drawn as comparison only: dotted curves or open symbols.
+Each function reads artifacts (the steady table, fit reports, the polar and
+extrapolation records, the RCP record, probe records, fields and runs) and draws;
+none simulates or fits. The paper's numbers (:mod:`micromacro.papers.seed004`)
+are drawn as comparison only: dotted curves or open symbols.
 """
 import json
 
