@@ -45,7 +45,7 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
     stages : dict
         the stages detected in that run (``detect_stages``).
     steady : pandas.DataFrame
-        The steady table of every velocity (``plane_shear_rheology``).
+        The steady table of every velocity (rule ``steady``).
     fits : dict
         μ(I) fit reports by friction name.
     height_d : float
