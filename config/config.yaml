@@ -30,7 +30,7 @@ plane_shear:              # scene S1: 2D plane shear of frictional disks (seed 0
   pressure: 50.0          # P (Pa)
   servo_damping_ratio: 0.0 # top plate: a free body under the load P L (1: critically damped; docs/s1.md)
   packing_time: 0.5       # longest time of each packing phase (s)
-  velocities: [0.5, 1.0, 1.5, 2.0, 2.5]   # paper's V_s (m/s) -> I = 0.033 ... 0.17
+  velocities: [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5]   # paper's V_s (m/s) -> I = 0.03 ... 0.17; 8 points for the 3 parameters of each table-2 fit (beyond 2.5 the bulk I stalls near 0.19: plate slip, docs/s1.md)
   transient_velocity: 0.5 # V_s of the transient figures 2, 4-8 (as in the paper)
   duration: 2.5           # simulated shear time per run (s): ~2.5 x the stabilisation time t_S at H = 20 d
   series_every: 200       # steps between series samples

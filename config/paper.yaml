@@ -30,7 +30,7 @@ plane_shear:              # scene S1 as published
   solid_fraction: 0.84    # initial phi
   pressure: 50.0          # P = 50 Pa
   packing_time: 2.0       # longest packing time (s)
-  velocities: [0.5, 1.0, 1.5, 2.0, 2.5]   # V_s (m/s)
+  velocities: [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5]   # V_s (m/s): the paper's and between them, 8 points for the table-2 fits
   transient_velocity: 0.5 # V_s of the transient figures 2, 4-8
   duration: 40.0          # 40 s per run
   series_every: 200       # steps between series samples
