@@ -33,6 +33,7 @@ plane_shear:              # scene S1: 2D plane shear of frictional disks (seed 0
   velocities: [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5]   # paper's V_s (m/s) -> I = 0.03 ... 0.17; 8 points for the 3 parameters of each table-2 fit (beyond 2.5 the bulk I stalls near 0.19: plate slip, docs/s1.md)
   transient_velocity: 0.5 # V_s of the transient figures 2, 4-8 (as in the paper)
   duration: 2.5           # simulated shear time per run (s): ~2.5 x the stabilisation time t_S at H = 20 d
+  min_strain: 40          # and at least strain 40 (V_s < 1.6 run longer: 7.7 s at 0.5), so every steady window holds 20 strain units
   series_every: 200       # steps between series samples
   snapshot_every: 5000    # steps between snapshots with contacts (~190 per run)
   cost:                   # speed-vs-accuracy runs (s1_cost_accuracy), each its own packing and run

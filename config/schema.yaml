@@ -82,6 +82,7 @@ properties:
         description: "top-plate velocities V_s (m/s), one shear run each"
       transient_velocity: {type: number, exclusiveMinimum: 0, default: 0.5, description: "the V_s (m/s, one of velocities) whose transient figs. 2, 4-8 show (seed 002: 0.5)"}
       duration: {type: number, exclusiveMinimum: 0, default: 2.0, description: "simulated shear time per run (s)"}
+      min_strain: {type: number, minimum: 0, default: 0.0, description: "and at least this nominal strain V t/H per run (slow plates run longer; cost variants run their own duration)"}
       series_every: {type: integer, minimum: 1, default: 200, description: "steps between cheap series samples"}
       cost:
         type: object

@@ -146,12 +146,13 @@ _S2_RUN = ("min_time", "samples", "snapshots")  # the strain is per run (s2_runs
 STAGE_KEYS = {
     "plane_shear": {
         "packing": _COMMON + ("packing_time",),
-        "run": _COMMON + ("servo_damping_ratio", "duration", "series_every", "snapshot_every"),
+        "run": _COMMON + ("servo_damping_ratio", "duration", "min_strain", "series_every", "snapshot_every"),
         "fields": ("grains", "coarse_grain"),
         "rheology": ("grains", "pressure", "height", "coarse_grain"),
         "transient": ("coarse_grain",),
         "compare": ("height", "coarse_grain"),
-        "cost": _COMMON + ("servo_damping_ratio", "packing_time", "duration", "series_every", "snapshot_every",
+        "cost": _COMMON + ("servo_damping_ratio", "packing_time", "duration", "min_strain", "series_every",
+                           "snapshot_every",
                            "coarse_grain", "cost"),
     },
     "inertial_shear": {

@@ -125,7 +125,7 @@ def _plane_shear_shear(scene, cfg, packing, paper_velocity, logger, checkpoint=N
 
     sim = ps.shear_simulation(scene, packing, paper_velocity)
     velocity = scene.plate_velocity(paper_velocity)
-    total = int(np.ceil(cfg["duration"] / sim.dt))
+    total = int(np.ceil(scene.run_duration(paper_velocity, cfg["duration"], cfg["min_strain"]) / sim.dt))
     logger.info("run V_s = %g m/s (plate %.4g m/s, nominal I = %.4g): %d grains, dt = %.4g s = t_c/%g, %d steps",
                 paper_velocity, velocity, scene.inertial_number(paper_velocity), packing.n, sim.dt,
                 sim.t_c / sim.dt, total)
@@ -200,7 +200,8 @@ def plane_shear_rheology(inputs, outputs, params, wildcards, log=None, threads=1
         snapshots = runfile.read_snapshots(run_path, t_min=t_from)
         bulk = ps.bulk_mask(fields.grid["y"], snapshots, 3 * opts["width"] * scene_d + scene_d)
         row = {"V_s": meta["stats"]["paper_velocity"]}
-        row.update(ps.steady_rheology(fields, bulk, snapshots, runfile.read_series(run_path), t_from, scene))
+        row.update(ps.steady_rheology(fields, bulk, snapshots, runfile.read_series(run_path), t_from, scene,
+                                      opts["blocks"]))
         logger.info("V_s = %g: %s", row["V_s"], {k: round(float(v), 5) for k, v in row.items()})
         rows.append(row)
     table = pd.DataFrame(rows)

@@ -129,7 +129,19 @@ def test_compare_with_paper_covers_the_reference_numbers():
 
 
 def test_variant_config_applies_overrides_only():
-    cfg = {"height": 20, "width": 40, "duration": 2.5, "contact": {"kappa": 1e4}, "integration": {"n_c": 50}}
+    cfg = {"height": 20, "width": 40, "duration": 2.5, "min_strain": 40, "contact": {"kappa": 1e4},
+           "integration": {"n_c": 50}}
     out = ps.variant_config(cfg, {"height": 12, "kappa": 1e3})
+    assert out["min_strain"] == 0 and cfg["min_strain"] == 40
     assert out["height"] == 12 and out["width"] == 40 and out["contact"]["kappa"] == 1e3
     assert out["integration"]["n_c"] == 50 and cfg["height"] == 20 and cfg["contact"]["kappa"] == 1e4
+
+
+def test_slow_plates_run_to_the_minimum_strain():
+    scene = ps.PlaneShear.from_config({"grains": {"diameter": 1e-3, "polydispersity": 0.2, "density": 2210.0},
+                                       "contact": {"kappa": 1e4, "kt_ratio": 0.5, "mu": 0.4, "restitution": 0.1},
+                                       "integration": {"n_c": 50, "skin": 0.2, "max_overlap": 0.1}, "width": 40,
+                                       "height": 20, "solid_fraction": 0.84, "pressure": 50.0})
+    # plate 0.5 * 20/96 m/s across H = 20 mm: strain 40 takes 7.68 s; at 2.5 m/s strain 40 needs only 1.54 s
+    assert scene.run_duration(0.5, 2.5, 40) == pytest.approx(40 * 0.02 / (0.5 * 20 / 96))
+    assert scene.run_duration(2.5, 2.5, 40) == 2.5 and scene.run_duration(0.5, 2.5, 0) == 2.5

@@ -111,6 +111,11 @@ class PlaneShear:
         """Nominal I = (V_s/H_paper) d / sqrt(P/ρ) (seed 002 eq. 7)."""
         return paper_velocity / (PAPER_HEIGHT * self.d) * self.d / np.sqrt(self.pressure / self.density)
 
+    def run_duration(self, paper_velocity, duration, min_strain):
+        """Simulated shear time (s): ``duration``, or longer where the nominal strain V t/H of the plate
+        would stay below ``min_strain`` (slow plates: a steady window of as many strain units)."""
+        return max(duration, min_strain * self.height / self.plate_velocity(paper_velocity))
+
     def contact_model(self, mu):
         return ContactModel(kn=self.kn, kt_ratio=self.kt_ratio, restitution=self.restitution, mu=mu)
 
@@ -222,72 +227,67 @@ def bulk_mask(grid, snapshots, margin):
     return (grid > lo + margin) & (grid < hi - margin)
 
 
-def steady_rheology(fields, bulk, snapshots, series, t_from, scene):
+def steady_rheology(fields, bulk, snapshots, series, t_from, scene, n_blocks=5):
     """Steady-state friction definitions and state variables of one run (seed 002 §3.2–3.4).
 
     Parameters
     ----------
     fields : micromacro.cg.Fields
-        Time-averaged profile of the steady window (with standard errors).
+        Time-averaged profile of the steady window (the kinetic stress's reference velocity).
     bulk : bool [g]
-        Profile points of the bulk (:func:`bulk_mask`).
+        Profile points of the bulk (:func:`bulk_mask`): the slab they span is the bulk region.
     snapshots : list of Snapshot
-        The window's snapshots (contact anisotropies).
+        The window's snapshots.
     series : dict of arrays
         The run's series (plate stresses).
     t_from : float
         Start of the steady window (s).
+    n_blocks : int
+        Contiguous blocks of the window for the standard errors (:func:`block_stats`).
 
     Returns
     -------
     dict
-        ``I`` = γ̇ d/sqrt(σ_yy/ρ) and ``mu_e`` = |σ_xy|/σ_yy averaged over the bulk
-        (stress incl. kinetic part, seed 002 eq. 10), with standard errors
-        (``*_err``: block errors of the profile, averaged over the bulk);
-        ``mu_prime`` = ⟨σ_t⟩/⟨σ_n⟩ at the top plate (eq. 11) and its error from
-        the series' scatter (blocks of the window); the equivalent shear rate
-        ``exx_rate`` (ε̇ᵉₓₓ, eq. 9) with its block error; ``a_c``, ``a_n``, ``a_t``,
-        ``mu_star`` = ½(a_c + a_n + a_t) (eq. 6, tensor method, mean over
-        snapshots, standard error of the mean); bulk solid fraction ``phi``;
-        contacts per grain ``Z``, strong and weak contact numbers ``N_s``, ``N_w``, the
-        strong number ratio ``R_s`` and force-bearing ratio ``B_s`` (means over the
-        snapshots, block errors).
+        ``I`` = γ̇ d/sqrt(σ_yy/ρ) and ``mu_e`` = |σ_xy|/σ_yy of the bulk slab (each snapshot
+        coarse-grained over it, :func:`micromacro.cg.cell`: stress incl. its kinetic part with δV
+        relative to the mean profile, seed 002 eq. 10; γ̇ the mass-weighted slope of Vₓ(y));
+        ``mu_prime`` = ⟨σ_t⟩/⟨σ_n⟩ at the top plate (eq. 11); the equivalent shear rate
+        ``exx_rate`` (ε̇ᵉₓₓ, eq. 9); ``a_c``, ``a_n``, ``a_t`` (tensor method) and ``mu_star`` =
+        ½(a_c + a_n + a_t) (eq. 6); bulk solid fraction ``phi``; contacts per grain ``Z``, strong
+        and weak contact numbers ``N_s``, ``N_w``, the strong number ratio ``R_s`` and force-bearing
+        ratio ``B_s``. Each is the mean over the window, with its block standard error ``*_err``
+        (a ratio such as μ_e is taken of block means, so its error is that of the estimator).
     """
+    from .. import cg
     from ..micro import anisotropy_tensor, coordination, strong_weak
 
-    sigma, err = fields.data["stress"][bulk], fields.errors.get("stress")
-    gdot = np.abs(fields.data["velocity_gradient"][bulk, 0, 1])
-    syy, sxy = sigma[:, 1, 1], sigma[:, 0, 1]
-    inertial = gdot * scene.d / np.sqrt(syy / scene.density)
-    mu_e = np.abs(sxy) / syy
-    row = {"I": inertial.mean(), "mu_e": mu_e.mean()}
-    if err is not None and fields.errors.get("velocity_gradient") is not None:
-        e = err[bulk]
-        g_err = fields.errors["velocity_gradient"][bulk, 0, 1]
-        row["mu_e_err"] = np.mean(np.hypot(e[:, 0, 1] / syy, mu_e * e[:, 1, 1] / syy))
-        row["I_err"] = np.mean(inertial * np.hypot(g_err / np.maximum(gdot, 1e-300), 0.5 * e[:, 1, 1] / syy))
+    y = fields.grid["y"][bulk]
+    cells = []
+    for snap in snapshots:
+        lo, hi = np.array([snap.box_lo[0], y.min()]), np.array([snap.box_hi[0], y.max()])
+        f = cg.cell(snap, lo=lo, hi=hi, v_ref=cg.sample(fields, "velocity", snap.x))
+        cells.append([abs(f.data["stress"][0, 1]), f.data["stress"][1, 1], abs(f.data["velocity_gradient"][0, 1])])
+
+    def bulk_rheology(c):
+        return np.array([c[0] / c[1], c[2] * scene.d / np.sqrt(c[1] / scene.density)])
+
+    (mu_e, inertial), (mu_e_err, inertial_err) = block_stats(cells, bulk_rheology, n_blocks)
+    row = {"I": inertial, "I_err": inertial_err, "mu_e": mu_e, "mu_e_err": mu_e_err}
     steady = series["t"] >= t_from
     sn, st = series["sigma_n"][steady], series["sigma_t"][steady]
-    row["mu_prime"] = st.mean() / sn.mean()
-    row["mu_prime_err"] = _block_error(st / sn.mean())
-    exx = series["exx_rate"][steady]
-    row["exx_rate"], row["exx_rate_err"] = exx.mean(), _block_error(exx)
+    row["mu_prime"], row["mu_prime_err"] = block_stats(np.column_stack([st, sn]), lambda m: m[0] / m[1], n_blocks)
+    row["exx_rate"], row["exx_rate_err"] = block_stats(series["exx_rate"][steady], lambda m: m, n_blocks)
     aniso = [anisotropy_tensor(s) for s in snapshots]
-    for name in ("a_c", "a_n", "a_t"):
-        values = np.array([getattr(a, name) for a in aniso])
-        row[name] = values.mean()
-        row[name + "_err"] = values.std(ddof=1) / np.sqrt(len(values)) if len(values) > 1 else np.nan
-    row["mu_star"] = 0.5 * (row["a_c"] + row["a_n"] + row["a_t"])
-    row["mu_star_err"] = 0.5 * np.sqrt(row["a_c_err"] ** 2 + row["a_n_err"] ** 2 + row["a_t_err"] ** 2)
-    row["phi"] = fields.data["volume_fraction"][bulk].mean()
     networks = [strong_weak(s) for s in snapshots]
-    per_snapshot = {"Z": [coordination(s).Z for s in snapshots], "N_s": [n.N_s for n in networks],
+    per_snapshot = {"a_c": [a.a_c for a in aniso], "a_n": [a.a_n for a in aniso], "a_t": [a.a_t for a in aniso],
+                    "mu_star": [0.5 * (a.a_c + a.a_n + a.a_t) for a in aniso],
+                    "Z": [coordination(s).Z for s in snapshots], "N_s": [n.N_s for n in networks],
                     "N_w": [n.N_w for n in networks], "R_s": [n.R_s for n in networks],
                     "B_s": [n.B_s for n in networks]}
     for name, values in per_snapshot.items():
-        row[name] = np.mean(values)
-        row[name + "_err"] = _block_error(np.asarray(values, dtype=float))
-    return row
+        row[name], row[name + "_err"] = block_stats(np.asarray(values, dtype=float), lambda m: m, n_blocks)
+    row["phi"] = fields.data["volume_fraction"][bulk].mean()
+    return {k: float(v) for k, v in row.items()}
 
 
 def _block_error(values, n_blocks=5):
@@ -608,13 +608,15 @@ def compare_with_paper(transient, stages, steady, fits, height_d, t_from):
 # --------------------------------------------------------------------- cost against accuracy
 def variant_config(cfg, overrides):
     """The ``plane_shear`` section with a cost variant's overrides (``height``, ``width`` in d,
-    ``duration`` in s, ``kappa``, ``n_c``) applied; a new dict."""
+    ``duration`` in s, ``kappa``, ``n_c``) applied and no ``min_strain`` (a variant runs its own
+    duration); a new dict."""
     import copy
 
     out = copy.deepcopy(cfg)
     for key in ("height", "width", "duration"):
         if key in overrides:
             out[key] = overrides[key]
+    out["min_strain"] = 0.0  # a variant runs its own duration
     if "kappa" in overrides:
         out["contact"]["kappa"] = overrides["kappa"]
     if "n_c" in overrides:
