@@ -4,8 +4,9 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 
-from micromacro.dem import Box, ContactModel, Particles, Simulation
+from micromacro.dem import Box, ContactModel, Particles, RigidWall, Simulation
 
 SCRIPT = r'''
 import hashlib, sys
@@ -67,13 +68,20 @@ def test_serial_and_threaded_paths_bitwise(packing2d):
     _state_equal(*out)
 
 
-def test_checkpoint_resume_bitwise(packing2d):
+@pytest.mark.parametrize("walls", [False, pytest.param(True, marks=pytest.mark.xfail(
+    strict=True, reason="Simulation.from_state refills RigidWall members in external order (wall_arrays) over "
+                        "internal-order particle arrays: until the next rebuild move_glued moves other grains"))])
+def test_checkpoint_resume_bitwise(packing2d, walls):
     x, r, L = packing2d
     v = np.random.default_rng(1).normal(0, 1, x.shape)
+    group = np.where(x[:, 1] < 1.0, 0, np.where(x[:, 1] > L[1] - 1.0, 1, -1)) if walls else None
+    rigid = (RigidWall(0, (0.0, 0.0)), RigidWall(1, (1.0, 0.0), servo_axis=1, servo_force=-20.0 * L[0],
+                                                  servo_damping=50.0)) if walls else ()
+    box = Box((0, -1), (L[0], L[1] + 1), (True, False)) if walls else Box((0, 0), L, (True, True), le_rate=0.5)
 
     def make():
-        return Simulation(Particles.create(x, r, 1.0, v=v), Box((0, 0), L, (True, True), le_rate=0.5),
-                          ContactModel(1e4), max_overlap=0.5)
+        return Simulation(Particles.create(x, r, 1.0, v=v, group=group), box, ContactModel(1e4), walls=rigid,
+                          max_overlap=0.5)
 
     ref = make().run(600, every=600)
     sim = make().run(250, every=100)
