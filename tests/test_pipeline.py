@@ -17,6 +17,7 @@ import pytest
 from docutils import nodes
 from docutils.core import publish_doctree
 
+from micromacro.config import load
 from micromacro.io import runfile
 from micromacro.io.provenance import read
 
@@ -164,7 +165,10 @@ def test_default_study_plans_every_stage(tmp_path):
                  "inertial_shear_probe", "inertial_shear_rigid", "s2_vs_paper", "s2_fig04_mu_I", "s2_stability"):
         assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
     assert out.count("rule packing:") == 2 and out.count("rule steady:") == 2
-    assert out.count("rule run:") == 5 + 11  # S1: 5 velocities; S2: 9 from the packing, 2 continued
+    config = load(ROOT / "config" / "config.yaml")
+    runs = len(config["plane_shear"]["velocities"]) + len(config["inertial_shear"]["inertial_numbers"]) + len(
+        config["inertial_shear"]["continued"]["inertial_numbers"])
+    assert out.count("rule run:") == runs == 8 + 11  # S1: 8 velocities; S2: 9 from the packing, 2 continued
 
 
 def test_one_target_plans_only_what_it_needs(tmp_path):

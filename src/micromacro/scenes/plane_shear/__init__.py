@@ -11,7 +11,7 @@ NAME = "plane_shear"
 CATEGORY = "S1 plane shear (seed 002)"
 _HERE = "micromacro.scenes.plane_shear"
 _CELL = ("grains", "contact", "integration", "width", "height", "solid_fraction", "pressure")
-_RUN = ("servo_damping_ratio", "duration", "series_every", "snapshot_every")
+_RUN = ("servo_damping_ratio", "duration", "min_strain", "series_every", "snapshot_every")
 KEYS = {
     "packing": _CELL + ("packing_time",),
     "run": _CELL + _RUN,

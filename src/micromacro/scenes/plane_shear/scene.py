@@ -105,6 +105,11 @@ class PlaneShear:
         """Nominal I = (V_s/H_paper) d / sqrt(P/ρ) (seed 002 eq. 7)."""
         return paper_velocity / (PAPER_HEIGHT * self.d) * self.d / np.sqrt(self.pressure / self.density)
 
+    def run_duration(self, paper_velocity, duration, min_strain):
+        """Simulated shear time (s): ``duration``, or longer where the nominal strain V t/H of the plate
+        would stay below ``min_strain`` (slow plates: a steady window of as many strain units)."""
+        return max(duration, min_strain * self.height / self.plate_velocity(paper_velocity))
+
     def contact_model(self, mu):
         return ContactModel(kn=self.kn, kt_ratio=self.kt_ratio, restitution=self.restitution, mu=mu)
 
@@ -203,13 +208,15 @@ def series_sample(sim, scene, plate_velocity):
 
 def variant_config(cfg, overrides):
     """The ``plane_shear`` section with a cost variant's overrides (``height``, ``width`` in d,
-    ``duration`` in s, ``kappa``, ``n_c``) applied; a new dict."""
+    ``duration`` in s, ``kappa``, ``n_c``) applied and no ``min_strain`` (a variant runs its own
+    duration); a new dict."""
     import copy
 
     out = copy.deepcopy(cfg)
     for key in ("height", "width", "duration"):
         if key in overrides:
             out[key] = overrides[key]
+    out["min_strain"] = 0.0  # a variant runs its own duration
     if "kappa" in overrides:
         out["contact"]["kappa"] = overrides["kappa"]
     if "n_c" in overrides:

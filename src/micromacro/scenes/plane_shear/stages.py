@@ -37,7 +37,7 @@ def _shear(scene, cfg, start, paper_velocity, logger, checkpoint=None):
     snapshots every ``snapshot_every``; returns (simulation, series, snapshots, wall s, CPU s)."""
     sim = shear_simulation(scene, start, paper_velocity)
     velocity = scene.plate_velocity(paper_velocity)
-    total = int(np.ceil(cfg["duration"] / sim.dt))
+    total = int(np.ceil(scene.run_duration(paper_velocity, cfg["duration"], cfg["min_strain"]) / sim.dt))
     logger.info("run V_s = %g m/s (plate %.4g m/s, nominal I = %.4g): %d grains, dt = %.4g s = t_c/%g, %d steps",
                 paper_velocity, velocity, scene.inertial_number(paper_velocity), start.n, sim.dt,
                 sim.t_c / sim.dt, total)
@@ -66,7 +66,8 @@ def steady_row(scene, meta, fields, snapshots, series, t_from, cfg):
     """The steady table's row of one run (:func:`.analysis.steady_rheology` over the bulk)."""
     d, opts = cfg["grains"]["diameter"], cfg["coarse_grain"]
     bulk = bulk_mask(fields.grid["y"], snapshots, 3 * opts["width"] * d + d)
-    return {"V_s": meta["stats"]["paper_velocity"], **an.steady_rheology(fields, bulk, snapshots, series, t_from, scene)}
+    return {"V_s": meta["stats"]["paper_velocity"],
+            **an.steady_rheology(fields, bulk, snapshots, series, t_from, scene, opts["blocks"])}
 
 
 def _transient(scene, snapshots, run_series, velocity, opts):
