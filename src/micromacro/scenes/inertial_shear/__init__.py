@@ -66,7 +66,7 @@ def check(section):
                           "list at least one in inertial_shear.continued.inertial_numbers")
 
 
-def stages(config):
+def declare(config):
     """S2's own stages (RCP, probes, rigid-limit repeats, the polar fits, the extrapolation), its figures and
     its tables."""
     from ...config import stage_params
@@ -134,5 +134,5 @@ SPEC = Scene(
            "fields": "micromacro.analysis.bulk:gap_profile", "steady_row": f"{_HERE}.stages:steady_row"},
     fits=(Fit("mu", "mu_power", 1), Fit("sin_phi_star", "mu_power", 1), Fit("nu", "nu_power", 1),
           Fit("z_star", "nu_power", 4)),  # z* fitted as z*/4 (its isostatic value): eq. 11's nu0 is a fraction
-    stages=stages, steady_order="I_nominal", check=check,
+    stages=declare, steady_order="I_nominal", check=check,
 )

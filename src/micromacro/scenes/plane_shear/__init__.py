@@ -28,7 +28,7 @@ def runs(section):
     return [Run(f"v{v:g}", params={"velocity": v}) for v in section["velocities"]]
 
 
-def stages(config):
+def declare(config):
     """S1's own stages (the transient of a run, the cost variants), its figures and its comparison table."""
     from ...config import stage_params
 
@@ -78,5 +78,5 @@ SPEC = Scene(
     hooks={"packing": f"{_HERE}.stages:packing", "shear": f"{_HERE}.stages:shear",
            "fields": "micromacro.analysis.bulk:gap_profile", "steady_row": f"{_HERE}.stages:steady_row"},
     fits=(Fit("mu_prime", "mu_I"), Fit("mu_e", "mu_I"), Fit("mu_star", "mu_I")),
-    stages=stages,
+    stages=declare,
 )
