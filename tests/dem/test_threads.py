@@ -68,9 +68,7 @@ def test_serial_and_threaded_paths_bitwise(packing2d):
     _state_equal(*out)
 
 
-@pytest.mark.parametrize("walls", [False, pytest.param(True, marks=pytest.mark.xfail(
-    strict=True, reason="Simulation.from_state refills RigidWall members in external order (wall_arrays) over "
-                        "internal-order particle arrays: until the next rebuild move_glued moves other grains"))])
+@pytest.mark.parametrize("walls", [False, True])
 def test_checkpoint_resume_bitwise(packing2d, walls):
     x, r, L = packing2d
     v = np.random.default_rng(1).normal(0, 1, x.shape)

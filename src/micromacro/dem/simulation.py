@@ -16,6 +16,7 @@ import numpy as np
 from micromacro.dem.boundaries import FlatWall, RigidWall, flat_arrays, wall_arrays
 from micromacro.dem.contacts import ContactModel
 from micromacro.dem.engine import Model, allocate_bufs, forces_and_kick, rebuild, run_chunk
+from micromacro.dem.integrate import glued_members
 from micromacro.dem.neighbours import offset_at
 from micromacro.dem.guard import OK, OVERFLOW, REASONS, StabilityError
 from micromacro.dem.measure import (M_EEL, M_KE, M_KEF, M_NC, M_NFC, M_OV, M_RKE, N_MEAS, collect_contacts,
@@ -483,6 +484,7 @@ class Simulation:
         nl.sh[:npair] = s["nl_sh"]
         for f in ("vel", "disp", "force", "sp"):
             getattr(self._ws, f)[...] = s[f"ws_{f}"]
+        glued_members(self._ps, self._ws)  # the walls' members were listed in external order by _configure
         for f in ("hist", "force", "pf"):
             getattr(self._fl, f)[...] = s[f"fl_{f}"]
         self._clock[...] = s["clock"]
