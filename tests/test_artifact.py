@@ -115,3 +115,15 @@ def test_rule_on_a_broken_json_input_names_it(tmp_path):
                                                  r"is unreadable \(Expecting .*\): delete it and rebuild it"):
         pipeline.run_rule(broken)
 
+
+
+def test_figure_rule_on_a_broken_input_names_it(tmp_path):
+    table, fits = tmp_path / "steady.csv", tmp_path / "fits.json"
+    table.write_text("I,mu_e\n0.1,0.3\n")
+    fits.write_text('{"fits": ')
+    broken = job("s1_fig13_mu_I", input=Named(table=str(table), fits=str(fits)),
+                 output=Named(figure=str(tmp_path / "f.png"), pdf=str(tmp_path / "f.pdf")), params=Named())
+    with pytest.raises(pipeline.RuleError, match=f"rule s1_fig13_mu_I: CorruptArtifact: {re.escape(str(fits))} "
+                                                 r"is unreadable \(Expecting .*\): delete it and rebuild it"):
+        pipeline.run_rule(broken)
+    assert not (tmp_path / "f.png").exists()

@@ -9,6 +9,7 @@ import matplotlib.ticker
 import numpy as np
 import pandas as pd
 
+from ..io.artifact import open_h5, read_json
 from ..papers import seed002
 from .style import fit_label, fit_linestyle, new_figure, note_unreliable, save
 
@@ -22,8 +23,7 @@ def fig13_mu_I(table, fits, out):
     from ..fits import get_law
 
     table = pd.read_csv(table)
-    with open(fits) as fh:
-        reports = json.load(fh)["fits"]
+    reports = read_json(fits)["fits"]
     mu_I = get_law("mu_I").func
     fig, axes = new_figure(1, 1, width=4.2, height=3.2)
     ax = axes[0, 0]
@@ -58,9 +58,7 @@ STAGE_COLOURS = {"T": "0.85", "A": "0.93", "S": "white"}
 def read_transient(path):
     """A transient artifact (``plane_shear_transient``) as a dict: ``series``, ``profiles``, ``layers``,
     ``polar`` (list of dicts with ``t``), ``stats`` (stages, velocities) and ``pressure`` (Pa)."""
-    import h5py
-
-    with h5py.File(path, "r") as h5:
+    with open_h5(path) as h5:
         meta = json.loads(h5.attrs["provenance"])
         out = {
             "series": {k: v[()] for k, v in h5["series"].items()},
@@ -399,12 +397,10 @@ def cost_accuracy(summaries, perfs, transient, perf, cfg, out):
 
     points = []
     for s_path, p_path in zip(summaries, perfs):
-        with open(s_path) as fh, open(p_path) as gh:
-            summary, record = json.load(fh), json.load(gh)
+        summary, record = read_json(s_path), read_json(p_path)
         points.append((summary["variant"], summary, record))
     tr = read_transient(transient)
-    with open(perf) as fh:
-        record = json.load(fh)
+    record = read_json(perf)
     default = cost_summary(tr["series"], tr["stats"], cfg["coarse_grain"]["steady_from"] * tr["series"]["t"][-1],
                            cfg["height"])
     points.append((f"default H{cfg['height']:g}", default, record))

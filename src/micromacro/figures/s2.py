@@ -5,13 +5,13 @@ extrapolation records, the RCP record, probe records, fields and runs) and draws
 none simulates or fits. The paper's numbers (:mod:`micromacro.papers.seed004`)
 are drawn as comparison only: dotted curves or open symbols.
 """
-import json
 
 import matplotlib.ticker
 import numpy as np
 import pandas as pd
 
 from ..fits import get_law
+from ..io.artifact import open_h5, read_json
 from ..papers import seed004
 from .style import fit_label, fit_linestyle, new_figure, note_unreliable, save
 
@@ -26,8 +26,7 @@ def _title(fig, text):
 
 
 def _read_fits(path):
-    with open(path) as fh:
-        return json.load(fh)["fits"]
+    return read_json(path)["fits"]
 
 
 def _values(report):
@@ -50,14 +49,13 @@ def fig02_velocity(fields, table, out):
     shear rate relative to the nominal v_wall/H.
     """
     from ..cg import fields_from_h5
-    import h5py
 
     table = pd.read_csv(table).sort_values("I_nominal")
     fig, axes = new_figure(1, 1, width=3.6, height=3.2)
     ax = axes[0, 0]
     chosen = {table["I_nominal"].iloc[0], table["I_nominal"].iloc[-1]}
     for path in fields:
-        with h5py.File(path, "r") as h5:
+        with open_h5(path) as h5:
             profile = fields_from_h5(h5["profile"])
         y, vx = profile.grid["y"], profile.data["velocity"][:, 0]
         v_wall, h = vx[-1], y[-1] - y[0]
@@ -142,8 +140,7 @@ def fig05_nu_I(table, fits, rcp, out):
     """Solid fraction ν against I with ν = ν₀ − b I^β (fig. 5) and the measured RCP band (and the paper's)."""
     table = pd.read_csv(table)
     reports = _read_fits(fits)
-    with open(rcp) as fh:
-        rcp = json.load(fh)
+    rcp = read_json(rcp)
     law = get_law("nu_power").func
     grid = _i_grid(table)
     rep = reports["nu"]
@@ -236,8 +233,7 @@ def fig09_polar(polar, out):
     """Polar diagrams of P(θ) and f_n(θ)/⟨f_n⟩ at the smallest and largest I with their eq. 12 fits (fig. 9),
     from the polar record (contacts pooled over each run's steady window, the fits done by the
     ``inertial_shear_polar`` stage)."""
-    with open(polar) as fh:
-        records = json.load(fh)["runs"]
+    records = read_json(polar)["runs"]
     fig, axes = new_figure(1, 2, width=3.0, height=3.0, subplot_kw={"projection": "polar"})
     theta_fine = np.linspace(0, 2 * np.pi, 361)
     contact, normal = get_law("fourier_contact").func, get_law("fourier_normal").func
@@ -323,11 +319,9 @@ def cost_accuracy(table, perf, extrapolation, out):
     table = pd.read_csv(table).sort_values("I_nominal", ascending=False)
     cpu = {}
     for path in perf:
-        with open(path) as fh:
-            record = json.load(fh)
+        record = read_json(path)
         cpu[_nominal(path.replace(".perf.json", ".h5"))] = record["wall_time_s"] * record["threads"]
-    with open(extrapolation) as fh:
-        sets = json.load(fh)["sets"]
+    sets = read_json(extrapolation)["sets"]
     table["cpu"] = [cpu[i] for i in table["I_nominal"]]
     fig, axes = new_figure(1, 2, width=3.4, height=2.9)
     ax = axes[0, 0]
@@ -368,11 +362,7 @@ def stability(probes, cfg, out):
     from ..scenes.inertial_shear import reference as study_reference
 
     reference = study_reference(cfg)
-    records = []
-    for path in probes:
-        with open(path) as fh:
-            records.append(json.load(fh))
-    probes = records
+    probes = [read_json(path) for path in probes]
     keys = {"kappa": r"$\kappa = k_n/\sigma_{yy}$", "n_c": r"$dt/t_c = 1/n_c$", "restitution": "restitution $e$"}
     ref = next((p for p in probes if p["status"] == "ok" and all(p[k] == reference[k] for k in keys)), None)
     fig, axes = new_figure(3, 3, width=2.5, height=2.0, sharey="row")
