@@ -80,3 +80,20 @@ def test_forces_equal_naive(dim, le_rate, packing2d, packing3d):
     np.add.at(acc, snap.contacts.j, snap.contacts.force)
     np.add.at(acc, snap.contacts.i, -snap.contacts.force)
     np.testing.assert_allclose(acc, F, rtol=0, atol=1e-11 * scale)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_two_cells_on_a_walled_axis(dim):
+    """A non-periodic axis holding exactly two cells: pairs across the cell boundary are found."""
+    rng = np.random.default_rng(7)
+    lo, hi = np.zeros(dim), np.full(dim, 2.6)  # list cutoff 1.2 -> two cells per axis
+    hi[-1] = 6.0
+    x = rng.uniform(0.3, 2.3, (30, dim))
+    x[:, -1] = rng.uniform(0.3, 5.7, 30)
+    r = np.full(30, 0.5)
+    sim = Simulation(Particles.create(x, r, 1.0), Box(lo, hi, (False,) * dim),
+                     ContactModel(1e4, mu=0.0, tangential="none"), skin=SKIN, max_overlap=1.0)
+    assert np.any(sim._nl.nc[:dim] == 2)
+    near = naive_dem.pairs_within(x, r, lo, hi, (False,) * dim, extra=SKIN)
+    assert len(near) > 20
+    assert set(_list_pairs(sim)) == near

@@ -264,9 +264,11 @@ def build_list(ps, nl, box):
     off = nl.finfo[2]
     lx, ly, lz = box.L[0], box.L[1], box.L[2]
     px = box.periodic[0] != 0
-    zr = 1 if nc2 >= 3 else 0
-    yr = 1 if nc1 >= 3 else 0
-    xr = 1 if nc0 >= 3 else 0
+    # search +-1 cells; a periodic axis with fewer than three cells has one (grid_for), and a
+    # non-periodic axis with two needs its neighbour cell too
+    zr = 1 if nc2 >= 2 else 0
+    yr = 1 if nc1 >= 2 else 0
+    xr = 1 if nc0 >= 2 else 0
     # an axis searched as one periodic cell gives no image shift: fall back to the minimum image
     general = (box.periodic[1] != 0 and nc1 == 1) or (box.periodic[2] != 0 and nc2 == 1 and dim == 3)
     g = geom(box, off)
