@@ -18,11 +18,11 @@ Conventions: 2D masses per unit thickness (``rho pi r^2``), inertia ``m r^2/2`` 
 [n, 0]). Contacts follow :mod:`micromacro.io.snapshot` (force by i on j, branch ``x_j - x_i``
 minimum image, flat-wall contacts ``j = -1 - k``). Stress compressive positive.
 
-Modules, one per concern: :mod:`.state` (particles, box, kernel containers), :mod:`.contacts`
-(slot sub-models, registry, the law of one contact), :mod:`.neighbours` (cell list, half Verlet
-list, history carry), :mod:`.forces` (the chunked pair loop), :mod:`.integrate` (velocity
-Verlet), :mod:`.boundaries` (periodic, Lees–Edwards, rigid and flat walls, gravity),
-:mod:`.measure` (observables), :mod:`.guard` (stability), :mod:`.engine` (the compiled step
+Modules, one per concern: :mod:`.state` (particles and their kernel container), :mod:`.space`
+(box, periodic and Lees–Edwards images, wrapping), :mod:`.walls` (rigid walls of glued grains,
+servo, flat walls), :mod:`.contacts` (slot sub-models, registry, the law of one contact),
+:mod:`.neighbours` (cell list, half Verlet list, history carry), :mod:`.forces` (the chunked pair
+loop), :mod:`.integrate` (velocity Verlet, gravity), :mod:`.measure` (observables), :mod:`.guard` (stability), :mod:`.engine` (the compiled step
 loop), :mod:`.simulation` (the driver), :mod:`.prepare` (dense random packings for tests and
 benchmarks).
 
@@ -64,11 +64,12 @@ _saved_cache_dir = _numba.config.CACHE_DIR
 if _saved_cache_dir:
     _numba.config.CACHE_DIR = str(_Path(_saved_cache_dir) / f"dem-{_source_key()}")
 try:
-    from micromacro.dem.boundaries import FlatWall, RigidWall
     from micromacro.dem.contacts import REGISTRY, ContactModel, collision_time
     from micromacro.dem.guard import StabilityError
     from micromacro.dem.simulation import Simulation
-    from micromacro.dem.state import Box, Particles
+    from micromacro.dem.space import Box
+    from micromacro.dem.state import Particles
+    from micromacro.dem.walls import FlatWall, RigidWall
 finally:
     _numba.config.CACHE_DIR = _saved_cache_dir
 

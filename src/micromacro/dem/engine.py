@@ -20,7 +20,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from micromacro.dem.boundaries import reduce_parts, servo_kick
+from micromacro.dem.walls import reduce_parts, servo_kick
 from micromacro.dem.forces import pair_forces, pair_forces_serial
 from micromacro.dem.guard import BLOWUP, OK, OUTSIDE, OVERFLOW, OVERLAP
 from micromacro.dem.integrate import (FLAG_BLOWUP, finish_step, finish_step_serial, first_half, first_half_serial,

@@ -7,7 +7,7 @@ chunk ``c`` accumulates into its own buffers ``fbuf[c]`` [n, dim] and ``tbuf[c]`
 depend on the number of threads, so the bytes of every trajectory are the same for
 ``NUMBA_NUM_THREADS=1`` and ``2``. Separate 2D and 3D loops exist because the tangential spring
 (scalar vs vector) and the torque (scalar vs vector) differ; geometry, images and the law's
-slots are shared (:mod:`micromacro.dem.boundaries`, :mod:`micromacro.dem.contacts`).
+slots are shared (:mod:`micromacro.dem.space`, :mod:`micromacro.dem.contacts`).
 """
 import numpy as np
 from numba import prange

@@ -32,7 +32,8 @@ blow-up / NaN), 2 a grain outside the domain on a non-periodic axis.
 import numpy as np
 from numba import prange
 
-from micromacro.dem.boundaries import flat_wall_force, outside, wgeom
+from micromacro.dem.space import outside, wgeom
+from micromacro.dem.walls import flat_wall_force
 from micromacro.dem.contacts import as_tuples
 from micromacro.dem.flags import HOT
 from micromacro.kernels import FASTMATH, N_CHUNKS, jit

@@ -15,7 +15,7 @@ velocity when there is no Lees–Edwards shear).
 """
 import numpy as np
 
-from micromacro.dem.boundaries import geom, image
+from micromacro.dem.space import geom, image
 from micromacro.dem.contacts import P_KN, P_KT
 from micromacro.kernels import jit
 

@@ -20,7 +20,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from micromacro.dem.boundaries import geom, image_k, le_offset, wgeom, wrap
+from micromacro.dem.space import geom, image_k, le_offset, wgeom, wrap
 from micromacro.kernels import N_CHUNKS, jit
 
 #: Neighbour-list arrays. ``start`` int64[n+1], ``j`` int32[cap], ``sh`` int8[cap, 3] the image of j

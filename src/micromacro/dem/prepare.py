@@ -46,7 +46,8 @@ def random_packing(n, dim, phi, seed=0, diameters=(0.8, 1.2), aspect=None, kn=1e
     """
     from micromacro.dem.contacts import ContactModel
     from micromacro.dem.simulation import Simulation
-    from micromacro.dem.state import Box, Particles
+    from micromacro.dem.space import Box
+    from micromacro.dem.state import Particles
 
     rng = np.random.default_rng(seed)
     radius = 0.5 * rng.uniform(diameters[0], diameters[1], n)

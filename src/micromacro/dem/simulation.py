@@ -13,7 +13,7 @@ import time
 import numba
 import numpy as np
 
-from micromacro.dem.boundaries import FlatWall, RigidWall, flat_arrays, wall_arrays
+from micromacro.dem.walls import FlatWall, RigidWall, flat_arrays, wall_arrays
 from micromacro.dem.contacts import ContactModel
 from micromacro.dem.engine import Model, allocate_bufs, forces_and_kick, rebuild, run_chunk
 from micromacro.dem.neighbours import offset_at
@@ -21,7 +21,8 @@ from micromacro.dem.guard import OK, OVERFLOW, REASONS, StabilityError
 from micromacro.dem.measure import (M_EEL, M_KE, M_KEF, M_NC, M_NFC, M_OV, M_RKE, N_MEAS, collect_contacts,
                                     count_contacts, measure_kernel)
 from micromacro.dem.neighbours import allocate, build_list, grid_for, regrow
-from micromacro.dem.state import Box, Particles, PState
+from micromacro.dem.space import Box
+from micromacro.dem.state import Particles, PState
 from micromacro.io.snapshot import Contacts, Snapshot
 
 #: Systems smaller than this run their chunk loops on the calling thread (same bytes either way).

@@ -1,9 +1,9 @@
-"""Particle state and the simulation box: what a DEM system *is*, before any law acts on it.
+"""Particle state: what a DEM system's grains *are*, before any law acts on them.
 
-This module owns the user-facing description of the grains (:class:`Particles`) and of the
-periodic / Lees–Edwards box (:class:`Box`), and the plain-array containers (named tuples)
-that the compiled kernels receive instead of objects. Kernels never see these classes; they
-see :class:`PState`, :class:`BoxP` and the arrays listed there.
+This module owns the user-facing description of the grains (:class:`Particles`) and the
+plain-array container (named tuple) that the compiled kernels receive instead of it: kernels
+never see the class, they see :class:`PState` and the arrays listed there. The box they live in
+is :class:`micromacro.dem.space.Box`.
 
 Conventions
 -----------
@@ -29,13 +29,6 @@ import numpy as np
 #: predicted full-step ones, :mod:`micromacro.dem.integrate`), or [0, dim], [0, dr] when the
 #: dashpots use the half-step ``v``, ``om`` as LAMMPS does.
 PState = namedtuple("PState", "x v om f tq disp radius mass invm invI cinvm group order vd omd")
-
-#: Box in kernel form: ``lo``, ``L`` float64[3] (third entry 1 in 2D); ``periodic`` int64[3];
-#: ``geo`` float64[6] = (le_rate, L_y * le_rate (speed of the image above), skin, max_overlap,
-#: list cutoff 2 r_max + skin, 1.0 if displacements are measured about the Lees–Edwards
-#: streaming profile else 0.0).
-BoxP = namedtuple("BoxP", "lo L periodic geo")
-
 
 def _as_float2d(x, name):
     x = np.ascontiguousarray(x, dtype=np.float64)
@@ -122,72 +115,3 @@ class Particles:
         vv = np.zeros((n, dim)) if v is None else _as_float2d(v, "v").copy()
         om = np.zeros((n, dr)) if omega is None else np.ascontiguousarray(omega, dtype=np.float64).reshape(n, dr).copy()
         return cls(x.copy(), vv, om, r, mass, inertia, g)
-
-
-@dataclass
-class Box:
-    """Axis-aligned simulation box, periodic or not per axis, optionally Lees–Edwards sheared.
-
-    Parameters
-    ----------
-    lo, hi : array_like [dim]
-        Corners (length).
-    periodic : tuple of bool [dim]
-        Periodicity per axis.
-    le_rate : float
-        Lees–Edwards shear rate gamma_dot (1/time); 0 for none. Shear along x, gradient along
-        y (both must be periodic): the image above (y + L_y) is shifted by ``+offset`` in x with
-        ``offset = le_rate * L_y * t (mod L_x)`` and moves at ``+le_rate * L_y``; a grain
-        crossing the top gets ``v_x -= le_rate * L_y`` (``+=`` crossing the bottom)
-        (Lees & Edwards, J. Phys. C 5, 1921 (1972)).
-    """
-
-    lo: tuple
-    hi: tuple
-    periodic: tuple = (True, True)
-    le_rate: float = 0.0
-
-    def __post_init__(self):
-        self.lo = np.asarray(self.lo, dtype=np.float64).copy()
-        self.hi = np.asarray(self.hi, dtype=np.float64).copy()
-        self.periodic = np.asarray(self.periodic, dtype=bool).copy()
-        if self.lo.shape != self.hi.shape or self.lo.shape != self.periodic.shape or self.lo.size not in (2, 3):
-            raise ValueError("lo, hi, periodic must all have length dim (2 or 3)")
-        if np.any(self.hi <= self.lo):
-            raise ValueError("box must have hi > lo on every axis")
-        self.le_rate = float(self.le_rate)
-        if self.le_rate != 0.0 and not (self.periodic[0] and self.periodic[1]):
-            raise ValueError("Lees-Edwards needs x and y periodic")
-
-    @property
-    def dim(self):
-        return self.lo.size
-
-    @property
-    def length(self):
-        return self.hi - self.lo
-
-    @property
-    def volume(self):
-        """Area (2D) or volume (3D) of the box."""
-        return float(np.prod(self.length))
-
-    def le_offset(self, t):
-        """Lees–Edwards x-shift of the image above at time ``t`` (in [0, L_x))."""
-        if self.le_rate == 0.0:
-            return 0.0
-        lx, ly = self.length[0], self.length[1]
-        s = self.le_rate * ly * t
-        return s - lx * np.floor(s / lx)
-
-    def kernel_form(self, skin, max_overlap, cutoff=0.0, affine=True):
-        lo = np.zeros(3)
-        L = np.ones(3)
-        per = np.zeros(3, np.int64)
-        d = self.dim
-        lo[:d] = self.lo
-        L[:d] = self.length
-        per[:d] = self.periodic
-        geo = np.array([self.le_rate, self.le_rate * L[1], float(skin), float(max_overlap), float(cutoff),
-                        1.0 if (affine and self.le_rate != 0.0) else 0.0])
-        return BoxP(lo, L, per, geo)

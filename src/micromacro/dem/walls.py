@@ -1,13 +1,10 @@
-"""Boundaries: periodic and Lees–Edwards images, rigid walls of glued grains, flat walls, gravity.
+"""Walls: rigid bodies made of glued grains, and flat geometric walls.
 
-This module owns everything that ties the grains to the outside: the minimum-image
-convention (periodic on any axis, Lees–Edwards shear of the y-images), wrapping of positions
-with the Lees–Edwards velocity remap, the rigid walls made of glued grains (velocity-driven
-or servo-controlled on one axis), and the flat geometric walls with their per-grain
-tangential history. New boundary kinds (the split-bottom cell's cylindrical walls, rotating
-bottom and periodic angular wedge) are added here as further wall descriptions plus a kernel
-called from :func:`micromacro.dem.integrate.second_half` (force) and
-:func:`micromacro.dem.integrate.first_half` (motion / wrap), without touching the pair loop.
+This module owns everything that bounds the grains other than the space itself: the rigid walls
+made of glued grains (velocity-driven or servo-controlled on one axis) and the flat geometric
+walls with their per-grain tangential history; their forces are added in
+:func:`micromacro.dem.integrate.finish_step` and the glued grains moved in
+:func:`micromacro.dem.integrate.move_glued`, without touching the pair loop.
 
 Rigid-wall control law (:class:`RigidWall`): every grain of group k moves with the wall
 velocity ``V``; axes other than ``servo_axis`` have ``V`` imposed; on ``servo_axis`` ``a`` the wall
@@ -124,117 +121,6 @@ def flat_arrays(flat_walls, dim, n, hd):
 
 
 # --- kernels --------------------------------------------------------------------------------
-@jit(fastmath=FASTMATH, inline="always")
-def le_offset(t, box):
-    """Lees–Edwards x-shift of the image above at time t, in [0, L_x)."""
-    s = box.geo[1] * t
-    return s - box.L[0] * np.floor(s / box.L[0])
-
-
-@jit(inline="always")
-def geom(box, off):
-    """Geometry tuple of :func:`image`: (L_x, L_y, L_z, per_x, per_y, per_z, LE offset) as floats."""
-    return (box.L[0], box.L[1], box.L[2], float(box.periodic[0]), float(box.periodic[1]), float(box.periodic[2]), off)
-
-
-@jit(inline="always")
-def wgeom(box, off):
-    """Geometry tuple of :func:`wrap`: (lo x3, L x3, per x3, le_rate L_y, offset, le_rate, y_mid, affine)."""
-    return (box.lo[0], box.lo[1], box.lo[2], box.L[0], box.L[1], box.L[2], float(box.periodic[0]),
-            float(box.periodic[1]), float(box.periodic[2]), box.geo[1], off, box.geo[0], box.lo[1] + 0.5 * box.L[1],
-            box.geo[5])
-
-
-@jit(fastmath=FASTMATH, inline="always")
-def image(dx, dy, dz, g):
-    """Minimum image of a separation ``x_j - x_i`` (``g`` from :func:`geom`).
-
-    Returns ``(dx, dy, dz, s)`` with ``s`` in {-1, 0, 1}: j's image was taken ``s`` periods up in y,
-    so its velocity is ``v_j + s * le_rate * L_y`` along x (Lees–Edwards).
-    """
-    s = 0.0
-    if g[4] != 0.0:
-        ly = g[1]
-        if dy > 0.5 * ly:
-            dy -= ly
-            dx -= g[6]
-            s = -1.0
-        elif dy < -0.5 * ly:
-            dy += ly
-            dx += g[6]
-            s = 1.0
-    if g[3] != 0.0:
-        dx -= g[0] * np.floor(dx / g[0] + 0.5)
-    if g[5] != 0.0:
-        dz -= g[2] * np.floor(dz / g[2] + 0.5)
-    return dx, dy, dz, s
-
-
-@jit(fastmath=FASTMATH, inline="always")
-def image_k(dx, dy, dz, g):
-    """:func:`image` that also returns the periods added: ``(dx, dy, dz, kx, ky, kz)`` (floats)."""
-    ky = 0.0
-    if g[4] != 0.0:
-        ly = g[1]
-        if dy > 0.5 * ly:
-            ky = -1.0
-        elif dy < -0.5 * ly:
-            ky = 1.0
-        dy += ky * ly
-        dx += ky * g[6]
-    kx = 0.0
-    if g[3] != 0.0:
-        kx = -np.floor(dx / g[0] + 0.5)
-        dx += kx * g[0]
-    kz = 0.0
-    if g[5] != 0.0:
-        kz = -np.floor(dz / g[2] + 0.5)
-        dz += kz * g[2]
-    return dx, dy, dz, kx, ky, kz
-
-
-@jit(fastmath=FASTMATH, inline="always")
-def _wrap1(u, lo, L):
-    u -= lo
-    if u < 0.0 or u >= L:
-        u -= L * np.floor(u / L)
-        if u >= L:  # round-off of a tiny negative u
-            u = 0.0
-    return lo + u
-
-
-@jit(fastmath=FASTMATH, inline="always")
-def wrap(x0, x1, x2, vx, w):
-    """Position wrapped into the box and v_x remapped (Lees–Edwards) (``w`` from :func:`wgeom`)."""
-    if w[9] != 0.0:
-        if x1 >= w[1] + w[4]:
-            x1 -= w[4]
-            x0 -= w[10]
-            vx -= w[9]
-        elif x1 < w[1]:
-            x1 += w[4]
-            x0 += w[10]
-            vx += w[9]
-    if w[6] != 0.0:
-        x0 = _wrap1(x0, w[0], w[3])
-    if w[7] != 0.0:
-        x1 = _wrap1(x1, w[1], w[4])
-    if w[8] != 0.0:
-        x2 = _wrap1(x2, w[2], w[5])
-    return x0, x1, x2, vx
-
-
-@jit(inline="always")
-def outside(x0, x1, x2, w, dim):
-    """True if a position left the domain on a non-periodic axis or is not finite."""
-    for d in range(dim):
-        u = (x0 if d == 0 else (x1 if d == 1 else x2)) - w[d]
-        if not (u >= 0.0 and u <= w[3 + d]):
-            if w[6 + d] == 0.0 or not (u == u):
-                return True
-    return False
-
-
 @jit()
 def servo_kick(ws, hdt):
     """Half kick of the servo axes: ``V_a += hdt (F_a + F_ext - c V_a) / M``."""
