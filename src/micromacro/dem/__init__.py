@@ -67,11 +67,11 @@ try:
     from micromacro.dem.contacts import REGISTRY, ContactModel, collision_time
     from micromacro.dem.guard import StabilityError
     from micromacro.dem.simulation import Simulation
-    from micromacro.dem.space import Box
+    from micromacro.dem.space import Box, Wedge
     from micromacro.dem.state import Particles
-    from micromacro.dem.walls import FlatWall, RigidWall
+    from micromacro.dem.walls import CylinderWall, FlatWall, RigidWall
 finally:
     _numba.config.CACHE_DIR = _saved_cache_dir
 
-__all__ = ["Particles", "Box", "ContactModel", "RigidWall", "FlatWall", "Simulation", "StabilityError",
-           "collision_time", "REGISTRY"]
+__all__ = ["Particles", "Box", "Wedge", "ContactModel", "RigidWall", "FlatWall", "CylinderWall", "Simulation",
+           "StabilityError", "collision_time", "REGISTRY"]

@@ -7,7 +7,7 @@ the servo walls' half kick, ``step += 1``, ``t = step * dt`` and
 1. rebuild check (:class:`~micromacro.dem.simulation.Simulation`'s ``rebuild_rule``) -> sort by cell and rebuild the half
    list (on overflow return to Python, which regrows and resumes mid-step);
 2. :func:`~micromacro.dem.forces.pair_forces` (parallel region 1) and the overlap guard;
-3. :func:`~micromacro.dem.integrate.finish_step` (parallel region 2): flat walls, second half
+3. :func:`~micromacro.dem.integrate.finish_step` (parallel region 2): analytic walls, second half
    kick, wall force sums and -- except at the chunk's last step -- the next step's kick and drift
    of the free grains;
 4. serial: wall forces reduced in chunk order, servo half kicks, the wall grains moved
@@ -81,6 +81,7 @@ def forces_and_kick(ps, box, nl, ws, fl, mdl, bufs, t, dt, hdt, record, par_=Fal
     _finish(par_, ps, fl, ws, box, mdl, bufs, 2.0 * hdt, record, False, off)
     reduce_parts(ws.part, ws.force)
     reduce_parts(fl.part, fl.force)
+    reduce_parts(fl.tpart, fl.torque)
     servo_kick(ws, hdt)
     m = -np.inf
     for c in range(N_CHUNKS):
@@ -116,6 +117,7 @@ def _after_drift(ps, box, nl, fl, ws, bufs, dt, t):
     for k in range(nw):
         for d in range(dim):
             ws.disp[k, d] += dt * ws.vel[k, d]
+        ws.angle[k] += dt * ws.spin[k, 0]
     status, m = _flags(bufs)
     if status != OK:
         return status
@@ -124,7 +126,10 @@ def _after_drift(ps, box, nl, fl, ws, bufs, dt, t):
     else:
         extra = abs(box.geo[1] * t - nl.finfo[0])
     if 2.0 * np.sqrt(m) + extra > box.geo[2]:
-        if rebuild(ps, box, nl, fl, ws, t) > nl.j.shape[0]:
+        need = rebuild(ps, box, nl, fl, ws, t)
+        if nl.info[3] != 0:  # a grain came closer to the wedge's axis than r_inner
+            return OUTSIDE
+        if need > nl.j.shape[0]:
             return OVERFLOW
     return OK
 
@@ -185,6 +190,7 @@ def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record
         _finish(par_, ps, fl, ws, box, mdl, bufs, dt, record, not last, off_next)
         reduce_parts(ws.part, ws.force)
         reduce_parts(fl.part, fl.force)
+        reduce_parts(fl.tpart, fl.torque)
         servo_kick(ws, hdt)
         for c in range(N_CHUNKS):
             m = max(m, bufs.ovf[c])

@@ -15,6 +15,7 @@ from numba import prange
 from micromacro.dem.contacts import as_tuples, law_2d, law_3d
 from micromacro.dem.flags import HOT
 from micromacro.dem.integrate import dashpot_velocities
+from micromacro.dem.space import G_COS, G_SIN, G_WEDGE, rot_z
 from micromacro.kernels import N_CHUNKS, jit
 
 
@@ -96,12 +97,17 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
 
 
 @jit(inline="always", **HOT)
-def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, hist):
+def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, hist, wedge):
     """The 3D pair loop; ``record``, ``rot`` (rotational DOF) and ``hist`` (tangential springs) are
     loop invariants, passed as constants by :func:`_pairs_3d_frictional` so that LLVM drops their
-    branches from the common case (≈ 5 % of R3's pair loop)."""
+    branches from the common case (≈ 5 % of R3's pair loop). ``wedge`` (always a constant) compiles
+    the periodic-wedge variant: the image code ``k = sh[p, 0]`` turns ``x_j``, ``v_j``, ``omega_j`` by
+    ``R(k Theta)`` into i's frame, and the force and torque on j are turned back by ``R(-k Theta)``
+    (:mod:`micromacro.dem.space`); springs and recorded forces stay in i's frame."""
     U = box.geo[1]
     lx, ly, lz = box.L[0], box.L[1], box.L[2]
+    cT = box.geo[G_COS]
+    sT = box.geo[G_SIN]
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
     ovmax = -np.inf
@@ -133,9 +139,20 @@ def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, his
         for p_ in range(nl.start[i], nl.start[i + 1]):
             p = np.uint64(p_)
             j = np.uint64(nl.j[p])
-            ky = np.float64(nl.sh[p, 1])
-            dx = ps.x[j, 0] - xi + np.float64(nl.sh[p, 0]) * lx + ky * off
-            dy = ps.x[j, 1] - yi + ky * ly
+            cw = 1.0
+            sw = 0.0
+            if wedge:
+                kw = np.float64(nl.sh[p, 0])
+                cw = cT if kw != 0.0 else 1.0
+                sw = kw * sT
+                xj0, xj1 = rot_z(ps.x[j, 0], ps.x[j, 1], cw, sw)
+                ky = 0.0
+                dx = xj0 - xi
+                dy = xj1 - yi
+            else:
+                ky = np.float64(nl.sh[p, 1])
+                dx = ps.x[j, 0] - xi + np.float64(nl.sh[p, 0]) * lx + ky * off
+                dy = ps.x[j, 1] - yi + ky * ly
             dz = ps.x[j, 2] - zi + np.float64(nl.sh[p, 2]) * lz
             rj = ps.radius[j]
             rs = ri + rj
@@ -156,12 +173,22 @@ def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, his
             ny = dy * inv
             nz = dz * inv
             delta = rs - r
-            dvx = vel[j, 0] - vxi + ky * U
-            dvy = vel[j, 1] - vyi
+            if wedge:
+                vj0, vj1 = rot_z(vel[j, 0], vel[j, 1], cw, sw)
+                dvx = vj0 - vxi
+                dvy = vj1 - vyi
+            else:
+                dvx = vel[j, 0] - vxi + ky * U
+                dvy = vel[j, 1] - vyi
             dvz = vel[j, 2] - vzi
             if rot:
-                wx = wxi + rj * spin[j, 0]
-                wy = wyi + rj * spin[j, 1]
+                if wedge:
+                    sj0, sj1 = rot_z(spin[j, 0], spin[j, 1], cw, sw)
+                else:
+                    sj0 = spin[j, 0]
+                    sj1 = spin[j, 1]
+                wx = wxi + rj * sj0
+                wy = wyi + rj * sj1
                 wz = wzi + rj * spin[j, 2]
             else:
                 wx = 0.0
@@ -189,8 +216,13 @@ def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, his
             fx = fn * nx + ftx
             fy = fn * ny + fty
             fz = fn * nz + ftz
-            fb[j, 0] += fx
-            fb[j, 1] += fy
+            if wedge:
+                fj0, fj1 = rot_z(fx, fy, cw, -sw)
+            else:
+                fj0 = fx
+                fj1 = fy
+            fb[j, 0] += fj0
+            fb[j, 1] += fj1
             fb[j, 2] += fz
             fxi -= fx
             fyi -= fy
@@ -200,8 +232,13 @@ def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, his
                 cx = ny * ftz - nz * fty
                 cy = nz * ftx - nx * ftz
                 cz = nx * fty - ny * ftx
-                tb[j, 0] -= rj * cx
-                tb[j, 1] -= rj * cy
+                if wedge:
+                    cj0, cj1 = rot_z(cx, cy, cw, -sw)
+                else:
+                    cj0 = cx
+                    cj1 = cy
+                tb[j, 0] -= rj * cj0
+                tb[j, 1] -= rj * cj1
                 tb[j, 2] -= rj * cz
                 txi -= ri * cx
                 tyi -= ri * cy
@@ -226,19 +263,28 @@ def _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, rot, his
 @jit(**HOT)
 def _pairs_3d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     return _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, ps.om.shape[1] > 0,
-                          nl.hist.shape[1] > 0)
+                          nl.hist.shape[1] > 0, False)
 
 
 @jit(**HOT)
 def _pairs_3d_frictional(c, ps, nl, box, model, par, fb, tb, off, dt):
     """:func:`_pairs_3d` for spinning grains with tangential springs, forces not recorded (most steps)."""
-    return _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, False, True, True)
+    return _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, False, True, True, False)
+
+
+@jit(**HOT)
+def _pairs_3d_wedge(c, ps, nl, box, model, par, fb, tb, off, dt, record):
+    """:func:`_pairs_3d` in a periodic wedge (pairs across a seam seen through the turned image)."""
+    return _pairs_3d_loop(c, ps, nl, box, model, par, fb, tb, off, dt, record, ps.om.shape[1] > 0,
+                          nl.hist.shape[1] > 0, True)
 
 
 @jit()
 def _pair_chunk(c, ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax):
     if ps.x.shape[1] == 2:
         ovmax[c] = _pairs_2d(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt, record)
+    elif box.geo[G_WEDGE] != 0.0:
+        ovmax[c] = _pairs_3d_wedge(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt, record)
     elif not record and ps.om.shape[1] > 0 and nl.hist.shape[1] > 0:
         ovmax[c] = _pairs_3d_frictional(c, ps, nl, box, model, par, fbuf[c], tbuf[c], off, dt)
     else:

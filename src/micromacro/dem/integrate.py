@@ -33,7 +33,7 @@ import numpy as np
 from numba import prange
 
 from micromacro.dem.space import outside, wgeom
-from micromacro.dem.walls import flat_wall_force
+from micromacro.dem.walls import CYLINDER, cylinder_gap, cylinder_wall_force, flat_wall_force
 from micromacro.dem.contacts import as_tuples
 from micromacro.dem.flags import HOT
 from micromacro.kernels import FASTMATH, N_CHUNKS, jit
@@ -171,23 +171,68 @@ def move_glued(ps, ws, box, dt, off, flags, dmax):
         i = ws.members[k]
         g = ps.group[i]
         q = 0.0
-        for d in range(dim):
-            u = ws.vel[g, d]
-            ps.v[i, d] = u
-            if pred:
-                ps.vd[i, d] = u
-            ps.x[i, d] += dt * u
-            ps.disp[i, d] += dt * u
-            q += ps.disp[i, d] * ps.disp[i, d]
-        for d in range(dr):
-            ps.om[i, d] = 0.0
-            if pred:
-                ps.omd[i, d] = 0.0
+        if ws.spin[g, 0] != 0.0:
+            _turn_glued(ps, ws, i, g, dt, pred)
+            for d in range(dim):
+                q += ps.disp[i, d] * ps.disp[i, d]
+        else:
+            for d in range(dim):
+                u = ws.vel[g, d]
+                ps.v[i, d] = u
+                if pred:
+                    ps.vd[i, d] = u
+                ps.x[i, d] += dt * u
+                ps.disp[i, d] += dt * u
+                q += ps.disp[i, d] * ps.disp[i, d]
+            for d in range(dr):
+                ps.om[i, d] = 0.0
+                if pred:
+                    ps.omd[i, d] = 0.0
         x2 = ps.x[i, 2] if dim == 3 else 0.0
         if flags[0] == 0 and outside(ps.x[i, 0], ps.x[i, 1], x2, w, dim):
             flags[0] = FLAG_OUTSIDE
         if q > dmax[0]:
             dmax[0] = q
+
+
+@jit(fastmath=FASTMATH, inline="always")
+def _turn_glued(ps, ws, i, g, dt, pred):
+    """Move glued grain i of rotating wall g one step: ``x' = c' + R(Omega dt)(x - c)`` with ``c' = c + V dt``
+    (an exact rotation about the moving centre), ``v' = V + Omega e_z x (x' - c')``, spin ``Omega e_z``.
+
+    The distance from the axis changes only by round-off (a few 1e-17 relative per step; a drift along
+    the tangent, ``x += v dt``, would add ``(Omega dt)^2 / 2`` per step, ~1e-8 at Omega dt = 1e-4)."""
+    dim = ps.x.shape[1]
+    dr = ps.om.shape[1]
+    om, cs, sn = ws.spin[g, 0], ws.spin[g, 1], ws.spin[g, 2]
+    c0 = ws.center[g, 0] + ws.disp[g, 0]
+    c1 = ws.center[g, 1] + ws.disp[g, 1]
+    a0 = ps.x[i, 0] - c0
+    a1 = ps.x[i, 1] - c1
+    b0 = cs * a0 - sn * a1
+    b1 = sn * a0 + cs * a1
+    u0 = ws.vel[g, 0]
+    u1 = ws.vel[g, 1]
+    x0 = c0 + dt * u0 + b0
+    x1 = c1 + dt * u1 + b1
+    ps.disp[i, 0] += x0 - ps.x[i, 0]
+    ps.disp[i, 1] += x1 - ps.x[i, 1]
+    ps.x[i, 0] = x0
+    ps.x[i, 1] = x1
+    ps.v[i, 0] = u0 - om * b1
+    ps.v[i, 1] = u1 + om * b0
+    if dim == 3:
+        u2 = ws.vel[g, 2]
+        ps.x[i, 2] += dt * u2
+        ps.disp[i, 2] += dt * u2
+        ps.v[i, 2] = u2
+    for d in range(dr):
+        ps.om[i, d] = om if d == dr - 1 else 0.0
+    if pred:
+        for d in range(dim):
+            ps.vd[i, d] = ps.v[i, d]
+        for d in range(dr):
+            ps.omd[i, d] = ps.om[i, d]
 
 
 @jit()
@@ -241,6 +286,69 @@ def finish_step_serial(ps, fl, ws, box, grav, dt, fbuf, tbuf, model, par, record
                       box.geo[3], flags, dmax)
 
 
+@jit(inline="always", **HOT)
+def _cylinder_rows(c, k, i0, i1, ps, fl, vc, wc, ids, pr, dt, record, mo, ovm):
+    """Contacts of grains i0..i1-1 with cylinder wall k (:func:`micromacro.dem.walls.cylinder_wall_force`):
+    forces and torques added to the grains, minus the force and the axial torque to the wall's chunk sums.
+    Returns the largest excess overlap so far."""
+    dim = ps.x.shape[1]
+    dr = ps.om.shape[1]
+    hd = fl.hist.shape[2]
+    rot = dr > 0
+    R = fl.pos[k]
+    side = fl.side[k]
+    om = fl.omega[k]
+    for i_ in range(i0, i1):
+        i = np.uint64(i_)
+        x0 = ps.x[i, 0]
+        x1 = ps.x[i, 1]
+        r = ps.radius[i]
+        h, n0, n1 = cylinder_gap(x0, x1, R, side)
+        if h >= r:
+            for d in range(hd):
+                fl.hist[k, i, d] = 0.0
+            if record:
+                for d in range(dim):
+                    fl.pf[k, i, d] = 0.0
+            continue
+        h0 = fl.hist[k, i, 0] if hd > 0 else 0.0
+        h1 = fl.hist[k, i, 1] if hd == 3 else 0.0
+        h2 = fl.hist[k, i, 2] if hd == 3 else 0.0
+        a0, a1, a2, b0, b1, b2, h0, h1, h2, tz = cylinder_wall_force(
+            x0, x1, side, R, om, h, n0, n1, r, ps.mass[i], vc[i, 0], vc[i, 1], vc[i, 2] if dim == 3 else 0.0,
+            wc[i, 0] if rot else 0.0, wc[i, 1] if dr == 3 else 0.0, wc[i, 2] if dr == 3 else 0.0,
+            h0, h1, h2, ids, pr, dt, dim)
+        if hd > 0:
+            fl.hist[k, i, 0] = h0
+        if hd == 3:
+            fl.hist[k, i, 1] = h1
+            fl.hist[k, i, 2] = h2
+        if record:
+            fl.pf[k, i, 0] = -a0
+            fl.pf[k, i, 1] = -a1
+            if dim == 3:
+                fl.pf[k, i, 2] = -a2
+        ps.f[i, 0] += a0
+        ps.f[i, 1] += a1
+        fl.part[c, k, 0] -= a0
+        fl.part[c, k, 1] -= a1
+        fl.tpart[c, k, 0] += tz
+        if dim == 3:
+            ps.f[i, 2] += a2
+            fl.part[c, k, 2] -= a2
+        if dr >= 1:
+            if dr == 3:
+                ps.tq[i, 0] += b0
+                ps.tq[i, 1] += b1
+                ps.tq[i, 2] += b2
+            else:
+                ps.tq[i, 0] += b0
+        q = (r - h) - mo * 2.0 * r
+        if q > ovm:
+            ovm = q
+    return ovm
+
+
 @jit(**HOT)
 def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, record, mo):
     n, dim = ps.x.shape
@@ -259,6 +367,7 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
     for k in range(nf):
         for d in range(dim):
             fl.part[c, k, d] = 0.0
+        fl.tpart[c, k, 0] = 0.0
     # 1. merge the chunk buffers in chunk order
     for i_ in range(i0, i1):
         i = np.uint64(i_)
@@ -293,8 +402,11 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
                     tbuf[cc, i, 2] = 0.0
                 tq[i, 1] = t1
                 tq[i, 2] = t2
-    # 2. flat walls
+    # 2. analytic walls
     for k in range(nf):
+        if fl.kind[k] == CYLINDER:
+            ovm = _cylinder_rows(c, k, i0, i1, ps, fl, vc, wc, ids, pr, dt, record, mo, ovm)
+            continue
         a = fl.axis[k]
         for i_ in range(i0, i1):
             i = np.uint64(i_)

@@ -7,15 +7,17 @@ cell, compressive positive, is (Christoffersen, Mehrabadi & Nemat-Nasser, J. App
 
 ``sigma_ab = (1/V) [ sum_c f_a^c b_b^c + sum_i m_i dv_a^i dv_b^i ]``
 
-with ``f^c`` the force by i on j, ``b^c = x_j - x_i`` (minimum image) for grain pairs and the
-vector from the grain's centre to the contact point for flat-wall contacts (force by the grain
+with ``f^c`` the force by i on j, ``b^c = x_j - x_i`` (minimum image; in a periodic wedge the
+image of j turned into i's frame, with the force in that frame too) for grain pairs and the
+vector from the grain's centre to the wall along the normal for contacts with analytic walls (force by the grain
 on the wall), ``V`` the box area (2D) or volume (3D), the kinetic sum over free grains only, and
 ``dv`` the velocity minus the Lees–Edwards streaming profile ``u_x = le_rate (y - y_mid)`` (the lab
 velocity when there is no Lees–Edwards shear).
 """
 import numpy as np
 
-from micromacro.dem.space import geom, image
+from micromacro.dem.space import G_WEDGE, geom, image, wedge_branch
+from micromacro.dem.walls import CYLINDER, cylinder_gap
 from micromacro.dem.contacts import P_KN, P_KT
 from micromacro.kernels import jit
 
@@ -29,6 +31,7 @@ def measure_kernel(ps, nl, box, fl, par, off, out, sig):
     """Fill ``out`` float64[N_MEAS] (indices ``M_*``) and ``sig`` [dim, dim] (stress * V, unnormalised)."""
     n, dim = ps.x.shape
     g = geom(box, off)
+    wedge = box.geo[G_WEDGE] != 0.0
     dr = ps.om.shape[1]
     hd = nl.hist.shape[1]
     out[:] = 0.0
@@ -61,8 +64,11 @@ def measure_kernel(ps, nl, box, fl, par, off, out, sig):
     for i in range(n):
         for p in range(nl.start[i], nl.start[i + 1]):
             j = nl.j[p]
-            dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
-            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, g)
+            if wedge:
+                dx, dy, dz = wedge_branch(ps, i, j, np.float64(nl.sh[p, 0]), np.float64(nl.sh[p, 2]), box)
+            else:
+                dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
+                dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, g)
             rs = ps.radius[i] + ps.radius[j]
             r2 = dx * dx + dy * dy + dz * dz
             if r2 >= rs * rs:
@@ -80,6 +86,9 @@ def measure_kernel(ps, nl, box, fl, par, off, out, sig):
                 if dim == 3:
                     sig[a, 2] += nl.pf[p, a] * dz
     for k in range(fl.axis.shape[0]):
+        if fl.kind[k] == CYLINDER:
+            _cylinder_measure(ps, fl, k, kn, kt, out, sig)
+            continue
         ax = fl.axis[k]
         for i in range(n):
             h = (ps.x[i, ax] - fl.pos[k]) * fl.side[k]
@@ -97,16 +106,42 @@ def measure_kernel(ps, nl, box, fl, par, off, out, sig):
                 sig[a, ax] += fl.pf[k, i, a] * (-fl.side[k] * h)
 
 
+@jit(inline="always")
+def _cylinder_measure(ps, fl, k, kn, kt, out, sig):
+    """Contact count, overlap, stored energy and stress of cylinder wall k (branch ``h n`` to the wall)."""
+    n, dim = ps.x.shape
+    hd = fl.hist.shape[2]
+    for i in range(n):
+        h, n0, n1 = cylinder_gap(ps.x[i, 0], ps.x[i, 1], fl.pos[k], fl.side[k])
+        r = ps.radius[i]
+        if h >= r:
+            continue
+        delta = r - h
+        out[M_NFC] += 1
+        out[M_OV] = max(out[M_OV], delta / (2 * r))
+        h2 = 0.0
+        for d in range(hd):
+            h2 += fl.hist[k, i, d] * fl.hist[k, i, d]
+        out[M_EEL] += 0.5 * kn * delta * delta + 0.5 * kt * h2
+        for a in range(dim):
+            sig[a, 0] += fl.pf[k, i, a] * h * n0
+            sig[a, 1] += fl.pf[k, i, a] * h * n1
+
+
 @jit()
 def count_contacts(ps, nl, box, off):
     n, dim = ps.x.shape
     g = geom(box, off)
+    wedge = box.geo[G_WEDGE] != 0.0
     c = 0
     for i in range(n):
         for p in range(nl.start[i], nl.start[i + 1]):
             j = nl.j[p]
-            dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
-            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, g)
+            if wedge:
+                dx, dy, dz = wedge_branch(ps, i, j, np.float64(nl.sh[p, 0]), np.float64(nl.sh[p, 2]), box)
+            else:
+                dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
+                dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, g)
             rs = ps.radius[i] + ps.radius[j]
             if dx * dx + dy * dy + dz * dz < rs * rs:
                 c += 1
@@ -114,16 +149,21 @@ def count_contacts(ps, nl, box, off):
 
 
 @jit()
-def collect_contacts(ps, nl, box, off, ci, cj, branch, force, overlap):
-    """Touching pairs (internal indices), branch ``x_j - x_i``, recorded force by i on j, overlap."""
+def collect_contacts(ps, nl, box, off, ci, cj, branch, force, overlap, code):
+    """Touching pairs (internal indices), branch ``x_j - x_i``, recorded force by i on j, overlap, and the
+    wedge image code (0 outside a wedge; across a seam the branch and force are in i's frame)."""
     n, dim = ps.x.shape
     g = geom(box, off)
+    wedge = box.geo[G_WEDGE] != 0.0
     c = 0
     for i in range(n):
         for p in range(nl.start[i], nl.start[i + 1]):
             j = nl.j[p]
-            dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
-            dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, g)
+            if wedge:
+                dx, dy, dz = wedge_branch(ps, i, j, np.float64(nl.sh[p, 0]), np.float64(nl.sh[p, 2]), box)
+            else:
+                dz0 = ps.x[j, 2] - ps.x[i, 2] if dim == 3 else 0.0
+                dx, dy, dz, s = image(ps.x[j, 0] - ps.x[i, 0], ps.x[j, 1] - ps.x[i, 1], dz0, g)
             rs = ps.radius[i] + ps.radius[j]
             r2 = dx * dx + dy * dy + dz * dz
             if r2 >= rs * rs:
@@ -137,5 +177,6 @@ def collect_contacts(ps, nl, box, off, ci, cj, branch, force, overlap):
             for d in range(dim):
                 force[c, d] = nl.pf[p, d]
             overlap[c] = rs - np.sqrt(r2)
+            code[c] = nl.sh[p, 0] if wedge else 0
             c += 1
     return c

@@ -12,15 +12,22 @@ Rebuild criterion (checked in :mod:`micromacro.dem.engine`, rules documented at
 :class:`~micromacro.dem.simulation.Simulation`): ``2 max_i |disp_i| + |Delta offset| > skin``, where
 ``disp_i`` is the displacement since the last build and ``Delta offset`` the change of the
 Lees–Edwards shift since then (the images across the sheared boundary move by it; the same
-correction as LAMMPS's box-change check), or its affine form about the streaming profile. Cells have size >= ``2 r_max + skin``; an axis with
-fewer than three cells is searched as one cell (so small test boxes work). In a Lees–Edwards box
+correction as LAMMPS's box-change check), or its affine form about the streaming profile. Cells have size >= ``2 r_max + skin``; a periodic
+axis with fewer than three cells is searched as one cell (so small test boxes work). In a Lees–Edwards box
 the rows across the y boundary are searched around the x position shifted by the offset.
+
+In a periodic wedge (:class:`micromacro.dem.space.Wedge`) the build first turns every grain that
+left the sector back into it (position, velocity, spin, predicted velocities and its wall springs,
+:func:`turn_grain`) and re-expresses each carried pair spring in its new owner's frame; a grain
+within one list cutoff of a seam then also searches the cells around its own position turned
+to the other seam, listing the pairs it finds with their image code (:func:`_wedge_scan`).
 """
 from collections import namedtuple
 
 import numpy as np
 
-from micromacro.dem.space import geom, image_k, le_offset, wgeom, wrap
+from micromacro.dem.space import (G_RIN, G_WEDGE, geom, image_k, le_offset, rot_k, rot_z, seam_distances, wedge_cs,
+                                  wedge_turn, wgeom, wrap)
 from micromacro.kernels import N_CHUNKS, jit
 
 #: Neighbour-list arrays. ``start`` int64[n+1], ``j`` int32[cap], ``sh`` int8[cap, 3] the image of j
@@ -30,10 +37,14 @@ from micromacro.kernels import N_CHUNKS, jit
 #: int64[N_CHUNKS+1] grain ranges of the force-loop chunks; grid ``nc`` int64[3], ``cs``
 #: float64[3] cell sizes; ``cell_start`` int64[ncell+1], ``cell_of`` int64[n]; ``perm``/``inv``
 #: int64[n] scratch; carry buffers ``c_start`` int64[n+1], ``c_partner`` int32[cap],
-#: ``c_hist`` [cap, hd]; ``info`` int64[4] = (pairs, builds, needed, -); ``finfo`` float64[2] =
+#: ``c_hist`` [cap, hd]; ``info`` int64[4] = (pairs, builds, needed, 1 if a grain was closer to the
+#: wedge's axis than r_inner at the last build else 0); ``finfo`` float64[2] =
 #: (unwrapped Lees–Edwards shift at the last build, time of the last build, shift mod L_x at
-#: the last build); scratch ``fs`` [n, 3], ``iscr`` int64[n].
-NList = namedtuple("NList", "start j sh hist pf chunk nc cs cell_start cell_of perm inv c_start c_partner c_hist info finfo fs iscr")
+#: the last build); scratch ``fs`` [n, 3], ``iscr`` int64[n]; ``turn`` int64[n] the wedge turn of
+#: each grain (old order) at the last build. In a wedge ``sh[p, 0]`` holds the wedge image k
+#: (j's image is ``R(k Theta) x_j``; x and y are not periodic there) and ``sh[p, 1]`` is 0.
+NList = namedtuple("NList", "start j sh hist pf chunk nc cs cell_start cell_of perm inv c_start c_partner c_hist info finfo fs "
+                            "iscr turn")
 
 
 def grid_for(box, r_max, skin):
@@ -65,7 +76,7 @@ def allocate(n, dim, hd, cap, nc, cs):
                  np.zeros(N_CHUNKS + 1, np.int64), nc, cs, np.zeros(int(np.prod(nc)) + 1, np.int64),
                  np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n + 1, np.int64),
                  np.zeros(cap, np.int32), np.zeros((cap, hd)), np.zeros(4, np.int64), np.zeros(3), np.zeros((n, 3)),
-                 np.zeros(n, np.int64))
+                 np.zeros(n, np.int64), np.zeros(n, np.int64))
 
 
 def regrow(nl, cap):
@@ -130,6 +141,44 @@ def offset_at(box, t):
     return 0.0
 
 
+@jit(inline="always")
+def _turn_row(a, i, c, s):
+    a[i, 0], a[i, 1] = rot_z(a[i, 0], a[i, 1], c, s)
+
+
+@jit()
+def turn_grain(ps, fl, i, k, box):
+    """Turn grain i by ``R(k Theta)`` about z: position, velocity, spin, the predicted velocities
+    and its tangential springs with the (z-normal) flat walls."""
+    c, s = wedge_cs(np.float64(k), box)
+    _turn_row(ps.x, i, c, s)
+    _turn_row(ps.v, i, c, s)
+    if ps.om.shape[1] == 3:
+        _turn_row(ps.om, i, c, s)
+    if ps.vd.shape[0] > 0:
+        _turn_row(ps.vd, i, c, s)
+        if ps.om.shape[1] == 3:
+            _turn_row(ps.omd, i, c, s)
+    if fl.hist.shape[2] == 3:
+        for kk in range(fl.hist.shape[0]):
+            _turn_row(fl.hist[kk], i, c, s)
+
+
+@jit()
+def wedge_wrap(ps, nl, fl, box):
+    """Turn every grain outside the wedge back into it; ``nl.turn`` [n] records each turn and
+    ``nl.info[3]`` whether a grain came closer to the axis than r_inner."""
+    rin2 = box.geo[G_RIN] * box.geo[G_RIN]
+    nl.info[3] = 0
+    for i in range(ps.x.shape[0]):
+        k = wedge_turn(ps.x[i, 0], ps.x[i, 1], box)
+        nl.turn[i] = k
+        if k != 0:
+            turn_grain(ps, fl, i, k, box)
+        if not (ps.x[i, 0] * ps.x[i, 0] + ps.x[i, 1] * ps.x[i, 1] >= rin2):
+            nl.info[3] = 1
+
+
 @jit()
 def sort_and_extract(ps, nl, fl, box, t):
     """Wrap positions into the box, sort grains by cell, move the touching pairs' history to the carry buffers.
@@ -142,6 +191,7 @@ def sort_and_extract(ps, nl, fl, box, t):
     n, dim = ps.x.shape
     off = offset_at(box, t)
     w = wgeom(box, off)
+    wedge = box.geo[G_WEDGE] != 0.0
     for i in range(n):  # positions are wrapped here only (Lees-Edwards remap of x and v_x)
         x2 = ps.x[i, 2] if dim == 3 else 0.0
         x0, x1, x2, vx = wrap(ps.x[i, 0], ps.x[i, 1], x2, ps.v[i, 0], w)
@@ -150,6 +200,8 @@ def sort_and_extract(ps, nl, fl, box, t):
         if dim == 3:
             ps.x[i, 2] = x2
         ps.v[i, 0] = vx
+    if wedge:
+        wedge_wrap(ps, nl, fl, box)
     ncell = nl.cell_start.shape[0] - 1
     cnt = nl.cell_start
     cnt[:] = 0
@@ -211,8 +263,17 @@ def sort_and_extract(ps, nl, fl, box, t):
                     # a 3D spring vector flips with the pair's orientation; the 2D scalar along
                     # t = (-n_y, n_x) does not (n and t both flip)
                     sgn = 1.0 if (a < b or hd == 1) else -1.0
-                    for d in range(hd):
-                        nl.c_hist[q, d] = sgn * nl.hist[p, d]
+                    if wedge:
+                        # the spring lives in its owner's frame: the old owner's turn, or, when
+                        # j becomes the owner, j's turn less the image code (i seen from j)
+                        m = nl.turn[i] if a < b else nl.turn[nl.j[p]] - nl.sh[p, 0]
+                        h0, h1 = rot_k(nl.hist[p, 0], nl.hist[p, 1], m, box)
+                        nl.c_hist[q, 0] = sgn * h0
+                        nl.c_hist[q, 1] = sgn * h1
+                        nl.c_hist[q, 2] = sgn * nl.hist[p, 2]
+                    else:
+                        for d in range(hd):
+                            nl.c_hist[q, d] = sgn * nl.hist[p, d]
     # permute particle data
     _permute_rows(ps.x, nl.perm, nl.fs)
     _permute_rows(ps.v, nl.perm, nl.fs)
@@ -249,6 +310,62 @@ def sort_and_extract(ps, nl, fl, box, t):
     return npairs
 
 
+@jit(inline="always")
+def _wedge_scan(ps, nl, box, i, k, cnt, cap, xr, yr, zr):
+    """List grain i's partners ``j > i`` through the wedge image k: ``R(k Theta) x_j`` within
+    ``r_i + r_j + skin`` of ``x_i``, found in the cells around ``R(-k Theta) x_i``. Returns the count."""
+    nc0, nc1, nc2 = nl.nc[0], nl.nc[1], nl.nc[2]
+    xi0 = ps.x[i, 0]
+    xi1 = ps.x[i, 1]
+    xi2 = ps.x[i, 2]
+    ri = ps.radius[i]
+    gi = ps.group[i]
+    skin = box.geo[2]
+    lz = box.L[2]
+    pz = box.periodic[2] != 0
+    cb, sb = wedge_cs(np.float64(-k), box)
+    q0, q1 = rot_z(xi0, xi1, cb, sb)
+    cx = _cell1(q0, box.lo[0], nl.cs[0], nc0)
+    cy = _cell1(q1, box.lo[1], nl.cs[1], nc1)
+    cz = nl.cell_of[i] // (nc0 * nc1)
+    cj, sj = wedge_cs(np.float64(k), box)
+    for dz in range(-zr, zr + 1):
+        z = cz + dz
+        if z < 0 or z >= nc2:
+            if not pz:
+                continue
+            z = z % nc2
+        for dy in range(-yr, yr + 1):
+            y = cy + dy
+            if y < 0 or y >= nc1:
+                continue
+            for dx in range(-xr, xr + 1):
+                x = cx + dx
+                if x < 0 or x >= nc0:
+                    continue
+                c = (z * nc1 + y) * nc0 + x
+                for j in range(max(nl.cell_start[c], i + 1), nl.cell_start[c + 1]):
+                    if gi >= 0 and ps.group[j] == gi:
+                        continue
+                    a, b = rot_z(ps.x[j, 0], ps.x[j, 1], cj, sj)
+                    ddx = a - xi0
+                    ddy = b - xi1
+                    ddz = ps.x[j, 2] - xi2
+                    kz = 0.0
+                    if pz:
+                        kz = -np.floor(ddz / lz + 0.5)
+                        ddz += kz * lz
+                    rc = ri + ps.radius[j] + skin
+                    if ddx * ddx + ddy * ddy + ddz * ddz < rc * rc:
+                        if cnt < cap:
+                            nl.j[cnt] = j
+                            nl.sh[cnt, 0] = np.int8(k)
+                            nl.sh[cnt, 1] = np.int8(0)
+                            nl.sh[cnt, 2] = np.int8(kz)
+                        cnt += 1
+    return cnt
+
+
 @jit(error_model="numpy")
 def build_list(ps, nl, box):
     """Write the half Verlet list (with each pair's image code) and restore the carried history.
@@ -272,6 +389,8 @@ def build_list(ps, nl, box):
     # an axis searched as one periodic cell gives no image shift: fall back to the minimum image
     general = (box.periodic[1] != 0 and nc1 == 1) or (box.periodic[2] != 0 and nc2 == 1 and dim == 3)
     g = geom(box, off)
+    wedge = box.geo[G_WEDGE] != 0.0
+    rcut = box.geo[4]
     cnt = 0
     for i in range(n):
         nl.start[i] = cnt
@@ -341,6 +460,12 @@ def build_list(ps, nl, box):
                                 nl.sh[cnt, 1] = np.int8(ky)
                                 nl.sh[cnt, 2] = np.int8(kz)
                             cnt += 1
+        if wedge:
+            d0, d1 = seam_distances(xi0, xi1, box)
+            if d0 < rcut:  # near seam 0: partners near seam Theta, seen turned back by -Theta
+                cnt = _wedge_scan(ps, nl, box, i, -1, cnt, cap, xr, yr, zr)
+            if d1 < rcut:  # near seam Theta: partners near seam 0, turned on by +Theta
+                cnt = _wedge_scan(ps, nl, box, i, 1, cnt, cap, xr, yr, zr)
     nl.start[n] = cnt
     nl.info[2] = cnt
     if cnt > cap:

@@ -13,7 +13,8 @@ import time
 import numba
 import numpy as np
 
-from micromacro.dem.walls import FlatWall, RigidWall, flat_arrays, wall_arrays
+from micromacro.dem.walls import (CYLINDER, CylinderWall, FlatWall, RigidWall, flat_arrays, rigid_torques, spin_row,
+                                  wall_arrays)
 from micromacro.dem.contacts import ContactModel
 from micromacro.dem.engine import Model, allocate_bufs, forces_and_kick, rebuild, run_chunk
 from micromacro.dem.neighbours import offset_at
@@ -21,7 +22,7 @@ from micromacro.dem.guard import OK, OVERFLOW, REASONS, StabilityError
 from micromacro.dem.measure import (M_EEL, M_KE, M_KEF, M_NC, M_NFC, M_OV, M_RKE, N_MEAS, collect_contacts,
                                     count_contacts, measure_kernel)
 from micromacro.dem.neighbours import allocate, build_list, grid_for, regrow
-from micromacro.dem.space import Box
+from micromacro.dem.space import Box, Wedge
 from micromacro.dem.state import Particles, PState
 from micromacro.io.snapshot import Contacts, Snapshot
 
@@ -31,9 +32,13 @@ PARALLEL_MIN = 2000
 AUTO_RETUNE = 50
 AUTO_MIN_STEPS = 20  # steps timed on each path (a chunk shorter than that keeps the last choice)
 #: Version of the :meth:`Simulation.get_state` layout (checked by :meth:`Simulation.from_state`).
-STATE_VERSION = 3
+#: 4: wedge (``box_wedge``), rotating rigid walls (``ws_spin``, ``ws_center``, ``ws_angle``), cylinder walls
+#: (``cylinder_walls``, ``fl_torque``); version-3 states (none of these) are still read.
+STATE_VERSION = 4
 _PS_FIELDS = PState._fields
 _NL_SAVED = ("start", "chunk", "info", "finfo")
+_WS_SAVED = ("vel", "disp", "force", "sp", "spin", "center", "angle")
+_FL_SAVED = ("hist", "force", "pf", "torque")
 
 
 def _text(v):
@@ -96,14 +101,14 @@ class Simulation:
     """
 
     def __init__(self, particles, box, model, walls=(), flat_walls=(), gravity=None, n_c=50, dt=None, skin=0.2,
-                 max_overlap=0.1, measure_kinetic=True, rebuild_rule="affine"):
+                 max_overlap=0.1, measure_kinetic=True, rebuild_rule="affine", cylinder_walls=()):
         self._configure(particles, box, model, walls, flat_walls, gravity, n_c, dt, skin, max_overlap, measure_kinetic,
-                        rebuild_rule)
+                        rebuild_rule, cylinder_walls)
         self._initial_build()
 
     # ------------------------------------------------------------------ setup
     def _configure(self, p, box, model, walls, flat_walls, gravity, n_c, dt, skin, max_overlap, measure_kinetic,
-                   rebuild_rule="affine"):
+                   rebuild_rule="affine", cylinder_walls=()):
         if not isinstance(p, Particles) or not isinstance(box, Box) or not isinstance(model, ContactModel):
             raise TypeError("Simulation(particles: Particles, box: Box, model: ContactModel, ...)")
         n, dim = p.x.shape
@@ -112,6 +117,12 @@ class Simulation:
         self.box, self.model = box, model
         self.walls = tuple(walls)
         self.flat_walls = tuple(flat_walls)
+        self.cylinder_walls = tuple(cylinder_walls)
+        if not all(isinstance(w, CylinderWall) for w in self.cylinder_walls):
+            raise TypeError("cylinder_walls must be CylinderWall")
+        for k, w in enumerate(self.walls):
+            if w.omega != 0.0 and (box.periodic[0] or box.periodic[1]):
+                raise ValueError(f"rigid wall {k} rotates about z: x and y must not be periodic")
         self.skin, self.max_overlap, self.measure_kinetic, self.n_c = float(skin), float(max_overlap), bool(measure_kinetic), n_c
         if not self.skin > 0:
             raise ValueError("skin must be positive")
@@ -133,6 +144,9 @@ class Simulation:
         dr = p.omega.shape[1]
         hd = ((1 if dim == 2 else 3) if model.frictional else 0)
         x = p.x.copy()
+        v0, om0 = p.v.copy(), p.omega.copy()
+        if box.wedge is not None:
+            x, v0, om0 = self._into_wedge(box.wedge, x, v0, om0)
         for d in range(dim):
             if box.periodic[d]:
                 x[:, d] = box.lo[d] + np.mod(x[:, d] - box.lo[d], box.length[d])
@@ -140,13 +154,13 @@ class Simulation:
                 raise ValueError(f"grains outside the box on non-periodic axis {d}")
         glued = p.group >= 0
         invI = np.where(p.inertia > 0, 1.0 / np.where(p.inertia > 0, p.inertia, 1.0), 0.0)
-        self._ps = PState(x, p.v.copy(), p.omega.copy(), np.zeros((n, dim)), np.zeros((n, dr)), np.zeros((n, dim)),
+        self._ps = PState(x, v0, om0, np.zeros((n, dim)), np.zeros((n, dr)), np.zeros((n, dim)),
                           p.radius.copy(), p.mass.copy(), 1.0 / p.mass, invI, np.where(glued, 0.0, 1.0 / p.mass),
                           p.group.astype(np.int32).copy(), np.arange(n, dtype=np.int64),
-                          *((p.v.copy(), p.omega.copy()) if model.dashpot_velocity == "predicted"
+                          *((v0.copy(), om0.copy()) if model.dashpot_velocity == "predicted"
                             else (np.zeros((0, dim)), np.zeros((0, dr)))))
-        self._ws = wall_arrays(self.walls, dim, p.mass, p.group)
-        self._fl = flat_arrays(self.flat_walls, dim, n, hd)
+        self._ws = wall_arrays(self.walls, dim, p.mass, p.group, self.dt)
+        self._fl = flat_arrays(self.flat_walls, dim, n, hd, self.cylinder_walls)
         g = np.zeros(dim) if gravity is None else np.asarray(gravity, dtype=np.float64).reshape(dim).copy()
         self.gravity = g
         self._mdl = Model(model.ids(), model.params(m_mean), g)
@@ -162,13 +176,55 @@ class Simulation:
         self.parallel = None  # None: automatic (see _parallel); True / False to force
         self._auto_par, self._auto_left = None, 0
 
+    def _into_wedge(self, wedge, x, v, om):
+        """Check a wedge scene and turn grains given within one turn of the sector into it."""
+        wedge.check_range(self._boxp.geo[4])
+        if any(w.axis != 2 for w in self.flat_walls):
+            raise ValueError("in a wedge, flat walls must be normal to z (the axis)")
+        for k, w in enumerate(self.walls):
+            if np.any(np.asarray(w.velocity, dtype=np.float64)[:2] != 0.0) or w.servo_axis not in (None, 2):
+                raise ValueError(f"in a wedge, rigid wall {k} may translate and be servo-controlled along z only")
+            if w.center is not None and np.any(np.asarray(w.center, dtype=np.float64)[:2] != 0.0):
+                raise ValueError(f"in a wedge, rigid wall {k} rotates about the wedge's axis (center x = y = 0)")
+        k = wedge.turns(x)
+        x, v = wedge.rotate(x, k), wedge.rotate(v, k)
+        if om.shape[1] == 3:
+            om = wedge.rotate(om, k)
+        if not np.all(wedge.inside(x, 1e-12)):
+            raise ValueError("grains outside the wedge (more than one turn away from its sector)")
+        if np.any(np.hypot(x[:, 0], x[:, 1]) < wedge.r_inner):
+            raise ValueError(f"grains closer to the wedge's axis than r_inner = {wedge.r_inner:g}")
+        return x, v, om
+
     def _grow(self, needed):
         self._nl = regrow(self._nl, int(needed * 1.25) + 64)
+
+    def _glued_motion(self, x, group):
+        """Velocities [n, dim] and spins [n, dr] of the glued grains at positions ``x`` (others zero):
+        ``V + Omega e_z x (x - c)`` and ``Omega e_z``."""
+        ws, dim, dr = self._ws, x.shape[1], self._ps.om.shape[1]
+        v, om = np.zeros_like(x), np.zeros((x.shape[0], dr))
+        for k in range(ws.vel.shape[0]):
+            g = group == k
+            v[g] = ws.vel[k]
+            if ws.spin[k, 0] != 0.0:
+                c = ws.center[k, :dim] + ws.disp[k]
+                v[g, 0] -= ws.spin[k, 0] * (x[g, 1] - c[1])
+                v[g, 1] += ws.spin[k, 0] * (x[g, 0] - c[0])
+                if dr:
+                    om[g, dr - 1] = ws.spin[k, 0]
+        return v, om
 
     def _initial_build(self):
         ps, ws = self._ps, self._ws
         for k in range(ws.vel.shape[0]):
             ps.v[ps.group == k] = ws.vel[k]
+        if np.any(ws.spin[:, 0] != 0.0):
+            glued = ps.group >= 0
+            v, om = self._glued_motion(ps.x, ps.group)
+            ps.v[glued], ps.om[glued] = v[glued], om[glued]
+            if ps.vd.shape[0]:
+                ps.vd[glued], ps.omd[glued] = v[glued], om[glued]
         need = rebuild(ps, self._boxp, self._nl, self._fl, self._ws, 0.0)
         while need > self._nl.j.shape[0]:
             self._grow(need)
@@ -280,6 +336,13 @@ class Simulation:
         """Change rigid wall k's external load F_ext on its servo axis."""
         self._ws.sp[k, 0] = float(force)
 
+    def set_wall_omega(self, k, omega):
+        """Change rigid wall k's angular velocity about its axis (from the next step on; a wall that did not
+        rotate must not be in a box periodic in x or y, as at construction)."""
+        if omega != 0.0 and (self.box.periodic[0] or self.box.periodic[1]):
+            raise ValueError("a rotating rigid wall needs x and y not periodic")
+        self._ws.spin[k] = spin_row(omega, self.dt)
+
     # ------------------------------------------------------------------ measurements
     def _measure_raw(self):
         out = np.zeros(N_MEAS)
@@ -300,8 +363,16 @@ class Simulation:
             ``stress`` [dim, dim] (contact + kinetic, compressive positive, over the box volume;
             see :mod:`micromacro.dem.measure`), ``stress_contact``, ``stress_kinetic``;
             ``wall_position`` [nwalls, dim] (displacement of each rigid wall since the start),
-            ``wall_velocity``, ``wall_force`` [nwalls, dim] (contact force on each wall);
-            ``flat_wall_force`` [nflat, dim] (force of the grains on each flat wall); ``le_offset``.
+            ``wall_velocity``, ``wall_force`` [nwalls, dim] (contact force on each wall),
+            ``wall_torque`` [nwalls, 3] (3D; [nwalls, 1], the z component, in 2D: torque on each wall
+            about its current centre, :func:`~micromacro.dem.walls.rigid_torques`), ``wall_omega``,
+            ``wall_angle`` [nwalls] (angular velocity and angle turned about z since the start);
+            ``flat_wall_force`` [nflat, dim] (force of the grains on each flat wall);
+            ``cylinder_wall_force`` [ncyl, dim] and ``cylinder_wall_torque`` [ncyl] (force of the grains on
+            each cylinder wall and their torque on it about the z axis); ``le_offset``.
+            ``n_flat_contacts`` counts the contacts with all analytic walls (flat and cylindrical).
+            In a periodic wedge only the z components of wall forces and torques are independent of
+            where the wedge sits; x and y components are those of the sector as placed.
         """
         out, sig = self._measure_raw()
         # split kinetic and contact parts: recompute kinetic separately
@@ -315,6 +386,7 @@ class Simulation:
         kin = (ps.mass[free, None] * v).T @ v
         con = sig - kin
         vol = self.box.volume
+        nf = len(self.flat_walls)
         stress = (con + (kin if self.measure_kinetic else 0.0)) / vol
         return {
             "t": self.t, "step": self.step,
@@ -323,9 +395,17 @@ class Simulation:
             "n_contacts": int(out[M_NC]), "n_flat_contacts": int(out[M_NFC]), "max_overlap": float(out[M_OV]),
             "stress": stress, "stress_contact": con / vol, "stress_kinetic": kin / vol,
             "wall_position": self._ws.disp.copy(), "wall_velocity": self._ws.vel.copy(),
-            "wall_force": self._ws.force.copy(), "flat_wall_force": self._fl.force.copy(),
+            "wall_force": self._ws.force.copy(), "wall_torque": self._wall_torques(),
+            "wall_omega": self._ws.spin[:, 0].copy(), "wall_angle": self._ws.angle.copy(),
+            "flat_wall_force": self._fl.force[:nf].copy(), "cylinder_wall_force": self._fl.force[nf:].copy(),
+            "cylinder_wall_torque": self._fl.torque[nf:, 0].copy(),
             "le_offset": self.le_offset,
         }
+
+    def _wall_torques(self):
+        t = np.zeros((self._ws.vel.shape[0], 3))
+        rigid_torques(self._ps, self._ws, t)
+        return t if self.dim == 3 else t[:, 2:]
 
     # ------------------------------------------------------------------ external views
     def _external(self, a):
@@ -370,20 +450,36 @@ class Simulation:
     def snapshot(self):
         """The current state as a :class:`micromacro.io.snapshot.Snapshot` (external order, all contacts)."""
         ps, dim = self._ps, self.dim
-        x, v = self._external(ps.x), self._external(ps.v)
+        wedge = self.box.wedge
+        xs, vs, oms = ps.x, ps.v, ps.om
+        if wedge is not None:  # grains outside the sector since the last build, turned in (as at a build)
+            turn = wedge.turns(ps.x)
+            xs, vs = wedge.rotate(ps.x, turn), wedge.rotate(ps.v, turn)
+            oms = wedge.rotate(ps.om, turn) if ps.om.shape[1] == 3 else ps.om
+        x, v = self._external(xs), self._external(vs)
         self._wrap_grains(x, v)
         group = self._external(ps.group)
         for k in range(self._ws.vel.shape[0]):
             v[group == k] = self._ws.vel[k]
+        if np.any(self._ws.spin[:, 0] != 0.0):  # rotating walls: V + Omega e_z x (x - c)
+            glued = group >= 0
+            v[glued] = self._glued_motion(x, group)[0][glued]
         nc = count_contacts(ps, self._nl, self._boxp, self.le_offset)
         ci, cj = np.zeros(nc, np.int64), np.zeros(nc, np.int64)
         br, fo, ov = np.zeros((nc, dim)), np.zeros((nc, dim)), np.zeros(nc)
-        collect_contacts(ps, self._nl, self._boxp, self.le_offset, ci, cj, br, fo, ov)
+        code = np.zeros(nc, np.int64)
+        collect_contacts(ps, self._nl, self._boxp, self.le_offset, ci, cj, br, fo, ov, code)
         ei, ej = ps.order[ci], ps.order[cj]
         flip = ei > ej
         ei, ej = np.where(flip, ej, ei), np.where(flip, ei, ej)
         br[flip] *= -1.0
         fo[flip] *= -1.0
+        if wedge is not None:
+            # vectors of a pair are in its owner's frame: a flipped pair's go to j's frame (turn by
+            # -k), then every contact turns with its (new) first grain
+            own = np.where(flip, cj, ci)
+            k = np.where(flip, -code, 0) + turn[own]
+            br, fo = wedge.rotate(br, k), wedge.rotate(fo, k)
         xi = x[ei]
         rad = self._external(ps.radius)
         normal = br / np.linalg.norm(br, axis=1)[:, None]
@@ -392,14 +488,24 @@ class Simulation:
         fl = self._fl
         for k in range(fl.axis.shape[0]):
             a, side = fl.axis[k], fl.side[k]
-            h = (ps.x[:, a] - fl.pos[k]) * side
-            touch = np.nonzero(h < ps.radius)[0]
+            if fl.kind[k] == CYLINDER:
+                rho = np.hypot(xs[:, 0], xs[:, 1])
+                h = side * (rho - fl.pos[k])
+                touch = np.nonzero(h < ps.radius)[0]
+                nrm = np.zeros((touch.size, dim))
+                nrm[:, :2] = -side * xs[touch, :2] / rho[touch, None]
+            else:
+                h = (ps.x[:, a] - fl.pos[k]) * side
+                touch = np.nonzero(h < ps.radius)[0]
+                nrm = np.zeros((touch.size, dim))
+                nrm[:, a] = -side
             m = touch.size
-            nrm = np.zeros((m, dim))
-            nrm[:, a] = -side
             b = nrm * h[touch, None]
-            parts.append((ps.order[touch], np.full(m, -1 - k, np.int64), b, nrm, fl.pf[k, touch].copy(),
-                          ps.radius[touch] - h[touch], ps.x[touch] + b))
+            pf = fl.pf[k, touch].copy()
+            if wedge is not None:
+                pf = wedge.rotate(pf, turn[touch])
+            parts.append((ps.order[touch], np.full(m, -1 - k, np.int64), b, nrm, pf,
+                          ps.radius[touch] - h[touch], xs[touch] + b))
         cat = [np.concatenate([q[f] for q in parts]) for f in range(7)]
         ci_, cj_, br_, nr_, fo_, ov_, pt_ = cat
         order = np.lexsort((cj_, ci_))
@@ -407,7 +513,7 @@ class Simulation:
         fn = np.einsum("cd,cd->c", fo_, nr_)
         contacts = Contacts(ci_.astype(np.int32), cj_.astype(np.int32), br_, nr_, fo_, fn, fo_ - fn[:, None] * nr_,
                             self._wrap_points(pt_), ov_)
-        return Snapshot(t=self.t, x=x, v=v, omega=self._external(ps.om), radius=rad, mass=self._external(ps.mass),
+        return Snapshot(t=self.t, x=x, v=v, omega=self._external(oms), radius=rad, mass=self._external(ps.mass),
                         group=group, contacts=contacts, box_lo=self.box.lo.copy(), box_hi=self.box.hi.copy(),
                         periodic=self.box.periodic.copy(), le_offset=self.le_offset, le_rate=self.box.le_rate,
                         extra={"step": self.step, "dt": self.dt, "t_c": self.t_c})
@@ -424,18 +530,21 @@ class Simulation:
         s.update({f"nl_{f}": getattr(nl, f).copy() for f in _NL_SAVED})
         s["nl_j"], s["nl_hist"], s["nl_pf"] = nl.j[:npair].copy(), nl.hist[:npair].copy(), nl.pf[:npair].copy()
         s["nl_sh"] = nl.sh[:npair].copy()
-        for f in ("vel", "disp", "force", "sp"):
+        for f in _WS_SAVED:
             s[f"ws_{f}"] = getattr(self._ws, f).copy()
-        for f in ("hist", "force", "pf"):
+        for f in _FL_SAVED:
             s[f"fl_{f}"] = getattr(self._fl, f).copy()
         s["clock"], s["ctr"] = self._clock.copy(), self._ctr.copy()
         s["box_lo"], s["box_hi"], s["box_periodic"] = self.box.lo.copy(), self.box.hi.copy(), self.box.periodic.copy()
         s["box_le_rate"] = self.box.le_rate
+        w = self.box.wedge
+        s["box_wedge"] = np.zeros(0) if w is None else np.array([w.angle, w.r_inner])
         for k, val in self.model.to_dict().items():
             s[f"model_{k}"] = np.nan if val is None else val
         s["walls"] = np.array([[w.group, w.servo_axis if w.servo_axis is not None else -1, w.servo_force,
                                 np.nan if w.servo_mass is None else w.servo_mass, w.servo_damping] for w in self.walls]).reshape(-1, 5)
         s["flat_walls"] = np.array([[w.axis, w.position, w.side] for w in self.flat_walls]).reshape(-1, 3)
+        s["cylinder_walls"] = np.array([[w.radius, w.side, w.omega] for w in self.cylinder_walls]).reshape(-1, 3)
         s["gravity"] = self.gravity.copy()
         s["rebuild_rule"] = self.rebuild_rule
         s["state_version"] = STATE_VERSION
@@ -447,8 +556,14 @@ class Simulation:
     def from_state(cls, state):
         """Rebuild a :class:`Simulation` from :meth:`get_state`'s dict; it continues bitwise identically."""
         s = state
-        if int(s.get("state_version", 0)) != STATE_VERSION:
-            raise ValueError(f"state has layout version {s.get('state_version', 0)}, this engine reads {STATE_VERSION}")
+        version = int(s.get("state_version", 0))
+        if version not in (3, STATE_VERSION):
+            raise ValueError(f"state has layout version {version}, this engine reads 3 and {STATE_VERSION}")
+        if version == 3:  # before wedges, rotating and cylindrical walls: none of them
+            s = dict(s)
+            nw, dim = np.shape(s["ws_vel"])
+            s.update(ws_spin=np.zeros((nw, 3)), ws_center=np.zeros((nw, 3)), ws_angle=np.zeros(nw),
+                     fl_torque=np.zeros((np.shape(s["fl_force"])[0], 1)), cylinder_walls=np.zeros((0, 3)))
         order = np.asarray(s["ps_order"])
         def ext(a):
             out = np.empty_like(a)
@@ -458,20 +573,26 @@ class Simulation:
         inertia = np.where(s["ps_invI"] > 0, 1.0 / np.where(s["ps_invI"] > 0, s["ps_invI"], 1.0), 0.0)
         p = Particles(ext(s["ps_x"]), ext(s["ps_v"]), ext(s["ps_om"]), ext(s["ps_radius"]), ext(s["ps_mass"]),
                       ext(inertia), ext(s["ps_group"]).astype(np.int32))
-        box = Box(s["box_lo"], s["box_hi"], tuple(bool(b) for b in s["box_periodic"]), float(s["box_le_rate"]))
+        bw = np.asarray(s.get("box_wedge", np.zeros(0)), dtype=np.float64)
+        box = Box(s["box_lo"], s["box_hi"], tuple(bool(b) for b in s["box_periodic"]), float(s["box_le_rate"]),
+                  Wedge(bw[0], bw[1]) if bw.size else None)
         mk = {k[6:]: s[k] for k in s if k.startswith("model_")}
         mk = {k: (None if isinstance(v, float) and np.isnan(v) else (v.item() if isinstance(v, np.generic) else v))
               for k, v in mk.items()}
         mk = {k: (_text(v) if k in ("normal", "damping", "tangential", "rolling", "cohesion", "dashpot_velocity") else v)
               for k, v in mk.items()}
         model = ContactModel(**mk)
+        dim = p.x.shape[1]
         walls = [RigidWall(int(w[0]), tuple(s["ws_vel"][k]), None if w[1] < 0 else int(w[1]), float(w[2]),
-                           None if np.isnan(w[3]) else float(w[3]), float(w[4])) for k, w in enumerate(s["walls"])]
+                           None if np.isnan(w[3]) else float(w[3]), float(w[4]), float(s["ws_spin"][k][0]),
+                           tuple(s["ws_center"][k][:dim])) for k, w in enumerate(s["walls"])]
         flats = [FlatWall(int(w[0]), float(w[1]), int(w[2])) for w in s["flat_walls"]]
+        cyls = [CylinderWall(float(w[0]), int(w[1]), float(w[2])) for w in s["cylinder_walls"]]
         self = cls.__new__(cls)
         grav = np.asarray(s["gravity"])
         self._configure(p, box, model, walls, flats, grav, float(s["n_c"]), float(s["dt"]), float(s["skin"]),
-                        float(s["max_overlap"]), bool(s["measure_kinetic"]), _text(s.get("rebuild_rule", "affine")))
+                        float(s["max_overlap"]), bool(s["measure_kinetic"]), _text(s.get("rebuild_rule", "affine")),
+                        cyls)
         for f in _PS_FIELDS:
             getattr(self._ps, f)[...] = s[f"ps_{f}"]
         npair = len(s["nl_j"])
@@ -482,9 +603,9 @@ class Simulation:
             getattr(nl, f)[...] = s[f"nl_{f}"]
         nl.j[:npair], nl.hist[:npair], nl.pf[:npair] = s["nl_j"], s["nl_hist"], s["nl_pf"]
         nl.sh[:npair] = s["nl_sh"]
-        for f in ("vel", "disp", "force", "sp"):
+        for f in _WS_SAVED:
             getattr(self._ws, f)[...] = s[f"ws_{f}"]
-        for f in ("hist", "force", "pf"):
+        for f in _FL_SAVED:
             getattr(self._fl, f)[...] = s[f"fl_{f}"]
         self._clock[...] = s["clock"]
         self._ctr[...] = s["ctr"]
