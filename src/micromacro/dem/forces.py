@@ -8,6 +8,13 @@ depend on the number of threads, so the bytes of every trajectory are the same f
 ``NUMBA_NUM_THREADS=1`` and ``2``. Separate 2D and 3D loops exist because the tangential spring
 (scalar vs vector) and the torque (scalar vs vector) differ; geometry, images and the law's
 slots are shared (:mod:`micromacro.dem.space`, :mod:`micromacro.dem.contacts`).
+
+The 3D loop is written once (:func:`_pairs_3d_loop`) and compiled in variants specialised on loop
+invariants passed as constants: :func:`_pairs_3d_frictional` (spinning grains with springs, forces
+not recorded: most steps of a frictional run), :func:`_pairs_3d` (run-time flags: recording steps,
+frictionless or non-rotating runs) and :func:`_pairs_3d_wedge` (a periodic wedge: each pair's image
+code turns j into i's frame and its force and torque back). :func:`_pair_chunk` picks one per chunk,
+so a scene without a wedge runs the same machine code as before the wedge existed.
 """
 import numpy as np
 from numba import prange

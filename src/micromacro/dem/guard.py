@@ -12,7 +12,7 @@ A time step ``dt >= t_c / 2`` is refused before any step is taken.
 OK, BLOWUP, OUTSIDE, OVERLAP, OVERFLOW = 0, 1, 2, 3, 4
 REASONS = {
     BLOWUP: "energy blow-up or non-finite values (a grain moved more than skin/2 in one step)",
-    OUTSIDE: "a grain left the domain on a non-periodic axis",
+    OUTSIDE: "a grain left the domain on a non-periodic axis (or came closer to a wedge's axis than r_inner)",
     OVERLAP: "overlap above max_overlap",
 }
 

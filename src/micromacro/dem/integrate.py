@@ -18,11 +18,13 @@ J. Chem. Phys. 107, 4423 (1997) with lambda = 1/2, whose error is second order: 
 at t_c/50. ``ps.vd`` with no rows selects LAMMPS's half-step scheme (``ContactModel(dashpot_velocity="half")``).
 
 :func:`first_half` (kick + drift) starts a chunk; after each pair loop :func:`finish_step` merges
-the per-chunk force buffers in chunk order, adds the flat-wall contacts, stores ``F`` and ``T``,
+the per-chunk force buffers in chunk order, adds the contacts with the analytic walls (flat and
+cylindrical, :mod:`micromacro.dem.walls`), stores ``F`` and ``T``,
 kicks, sums the contact force on every rigid wall, and -- unless it is the chunk's last step --
 already applies the next step's kick and drift to the free grains in the same parallel region
 (two parallel regions per step in all: this one and the pair loop); :func:`move_glued` then
-moves the wall grains once the servo walls have been updated. The two half kicks stay separate
+moves the wall grains once the servo walls have been updated (translated by ``V dt``, or, for a
+rotating wall, turned about its axis by exactly ``Omega dt``). The two half kicks stay separate
 additions, so a trajectory does not depend on where chunks end.
 
 Everything runs over ``N_CHUNKS`` fixed grain ranges (``prange``), deterministic for any thread
