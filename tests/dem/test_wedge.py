@@ -288,14 +288,15 @@ def test_wedge_gas_keeps_angular_momentum(theta):
     sim = Simulation(p, _box(theta), ContactModel(1e4, restitution=0.8, mu=0.0, tangential="none"), skin=SKIN,
                      max_overlap=0.5)
     L0 = _lz(sim)
-    contacts, turned, builds = [], [], [sim.n_builds]
+    contacts, turned = [], []
+    phi = [np.arctan2(x[:, 1], x[:, 0])]
 
     def rec(s):
         if s.step % 20 == 0:
             contacts.append(s.measure()["n_contacts"])
-        if s.n_builds != builds[-1]:  # grains turned at this step's build
-            turned.append(np.abs(s._nl.turn).sum())
-            builds.append(s.n_builds)
+        xe = s._external(s._ps.x)  # the engine's positions: a grain's azimuth jumps by Theta when turned
+        phi.append(np.arctan2(xe[:, 1], xe[:, 0]))
+        turned.append(np.count_nonzero(np.abs(phi[-1] - phi[-2]) > 0.5 * theta))
 
     sim.run(1200, every=1, callback=rec)
     assert sum(contacts) > 300 and sum(turned) >= 5

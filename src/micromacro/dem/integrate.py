@@ -288,11 +288,12 @@ def finish_step_serial(ps, fl, ws, box, grav, dt, fbuf, tbuf, model, par, record
                       box.geo[3], flags, dmax)
 
 
-@jit(inline="always", **HOT)
+@jit(**HOT)
 def _cylinder_rows(c, k, i0, i1, ps, fl, vc, wc, ids, pr, dt, record, mo, ovm):
     """Contacts of grains i0..i1-1 with cylinder wall k (:func:`micromacro.dem.walls.cylinder_wall_force`):
     forces and torques added to the grains, minus the force and the axial torque to the wall's chunk sums.
-    Returns the largest excess overlap so far."""
+    Returns the largest excess overlap so far. A call of its own (not inlined), so that the flat-wall and
+    merge loops of :func:`_finish_range` compile as they did before cylinders existed."""
     dim = ps.x.shape[1]
     dr = ps.om.shape[1]
     hd = fl.hist.shape[2]

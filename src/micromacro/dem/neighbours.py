@@ -40,11 +40,12 @@ from micromacro.kernels import N_CHUNKS, jit
 #: ``c_hist`` [cap, hd]; ``info`` int64[4] = (pairs, builds, needed, 1 if a grain was closer to the
 #: wedge's axis than r_inner at the last build else 0); ``finfo`` float64[2] =
 #: (unwrapped Lees–Edwards shift at the last build, time of the last build, shift mod L_x at
-#: the last build); scratch ``fs`` [n, 3], ``iscr`` int64[n]; ``turn`` int64[n] the wedge turn of
-#: each grain (old order) at the last build. In a wedge ``sh[p, 0]`` holds the wedge image k
-#: (j's image is ``R(k Theta) x_j``; x and y are not periodic there) and ``sh[p, 1]`` is 0.
-NList = namedtuple("NList", "start j sh hist pf chunk nc cs cell_start cell_of perm inv c_start c_partner c_hist info finfo fs "
-                            "iscr turn")
+#: the last build); scratch ``fs`` [n, 3] (in a wedge ``fs[:, 0]`` carries each grain's turn, old
+#: order, from the wrap to the history carry of a build), ``iscr`` int64[n]. In a wedge ``sh[p, 0]``
+#: holds the wedge image k (j's image is ``R(k Theta) x_j``; x and y are not periodic there) and
+#: ``sh[p, 1]`` is 0. (The tuple's layout is part of the hot loops' speed: one more field here made
+#: the 2D pair loop 8 % slower, hence the scratch column rather than a field of its own.)
+NList = namedtuple("NList", "start j sh hist pf chunk nc cs cell_start cell_of perm inv c_start c_partner c_hist info finfo fs iscr")
 
 
 def grid_for(box, r_max, skin):
@@ -76,7 +77,7 @@ def allocate(n, dim, hd, cap, nc, cs):
                  np.zeros(N_CHUNKS + 1, np.int64), nc, cs, np.zeros(int(np.prod(nc)) + 1, np.int64),
                  np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n + 1, np.int64),
                  np.zeros(cap, np.int32), np.zeros((cap, hd)), np.zeros(4, np.int64), np.zeros(3), np.zeros((n, 3)),
-                 np.zeros(n, np.int64), np.zeros(n, np.int64))
+                 np.zeros(n, np.int64))
 
 
 def regrow(nl, cap):
@@ -166,13 +167,13 @@ def turn_grain(ps, fl, i, k, box):
 
 @jit()
 def wedge_wrap(ps, nl, fl, box):
-    """Turn every grain outside the wedge back into it; ``nl.turn`` [n] records each turn and
-    ``nl.info[3]`` whether a grain came closer to the axis than r_inner."""
+    """Turn every grain outside the wedge back into it; ``nl.fs[:, 0]`` records each turn (for the history
+    carry that follows) and ``nl.info[3]`` whether a grain came closer to the axis than r_inner."""
     rin2 = box.geo[G_RIN] * box.geo[G_RIN]
     nl.info[3] = 0
     for i in range(ps.x.shape[0]):
         k = wedge_turn(ps.x[i, 0], ps.x[i, 1], box)
-        nl.turn[i] = k
+        nl.fs[i, 0] = k
         if k != 0:
             turn_grain(ps, fl, i, k, box)
         if not (ps.x[i, 0] * ps.x[i, 0] + ps.x[i, 1] * ps.x[i, 1] >= rin2):
@@ -266,7 +267,7 @@ def sort_and_extract(ps, nl, fl, box, t):
                     if wedge:
                         # the spring lives in its owner's frame: the old owner's turn, or, when
                         # j becomes the owner, j's turn less the image code (i seen from j)
-                        m = nl.turn[i] if a < b else nl.turn[nl.j[p]] - nl.sh[p, 0]
+                        m = int(nl.fs[i, 0]) if a < b else int(nl.fs[nl.j[p], 0]) - nl.sh[p, 0]
                         h0, h1 = rot_k(nl.hist[p, 0], nl.hist[p, 1], m, box)
                         nl.c_hist[q, 0] = sgn * h0
                         nl.c_hist[q, 1] = sgn * h1
