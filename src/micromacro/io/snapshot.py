@@ -17,8 +17,11 @@ Conventions (all SI or the scene's consistent unit system, see the run's
   ``normal``, and sigma = (1/V) sum force (x) branch is positive in compression);
   ``fn`` [c] = force . normal (> 0 compressive); ``ft`` [c, dim] = force - fn *
   normal; ``point`` [c, dim] the contact point (wrapped); ``overlap`` [c].
-  Contacts with flat (geometric) wall k have ``j = -1 - k`` and the branch
-  vector from the grain's centre to the contact point.
+  Contacts with analytic (geometric) wall k -- the flat walls, then the
+  cylinder walls -- have ``j = -1 - k`` and the branch vector from the grain's
+  centre to the wall along the normal. In a periodic angular wedge a contact
+  across a seam is given in the frame of its grain i (branch, normal, force,
+  point: the point may lie outside the sector by up to a radius).
 - box: ``box_lo``, ``box_hi`` [dim]; ``periodic`` [dim] bool; ``le_offset``: the
   Lees-Edwards shift of the image above (x shift of the y+L_y image), 0 if none;
   ``le_rate``: the imposed shear rate of the Lees-Edwards images (1/s), 0 if none.
