@@ -5,6 +5,7 @@ byte for byte (perf records, logs and benchmarks are measurements and differ);
 checks the plans of the default study and of single targets, and that a bad
 config stops the workflow naming the key.
 """
+import io
 import json
 import subprocess
 import sys
@@ -13,7 +14,10 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+from docutils import nodes
+from docutils.core import publish_doctree
 
+from micromacro.config import load
 from micromacro.io import runfile
 from micromacro.io.provenance import read
 
@@ -46,7 +50,7 @@ def smoke_twice(tmp_path_factory):
 def test_smoke_chain_builds_every_stage(smoke_twice):
     names = {str(p) for p in artifacts(smoke_twice[0])}
     assert {"packings/plane_shear.h5", "runs/plane_shear/v1.h5", "runs/plane_shear/v2.5.h5",
-            "fields/plane_shear/v1.h5", "fits/plane_shear/steady.csv", "fits/plane_shear/mu_I.json",
+            "fields/plane_shear/v1.h5", "fits/plane_shear/steady.csv", "fits/plane_shear/fits.json",
             "figures/s1_fig13_mu_I.png", "figures/s1_fig13_mu_I.pdf", "fields/plane_shear/transient_v1.h5",
             "figures/s1_fig02_flow.png", "figures/s1_fig08_anisotropy.png",
             "cost/plane_shear/H8.json", "tables/s1_vs_paper.csv"} <= names
@@ -55,7 +59,8 @@ def test_smoke_chain_builds_every_stage(smoke_twice):
     assert {"packings/inertial_shear.h5", "packings/inertial_shear_rcp.json", "runs/inertial_shear/I0.2.h5",
             "runs/inertial_shear/probes/k1000_n2_e0.05.json", "fields/inertial_shear/I0.05.h5",
             "fits/inertial_shear/steady.csv", "fits/inertial_shear/fits.json", "tables/s2_vs_paper.csv",
-            "tables/s2_table1_angles.csv", "figures/s2_fig04_mu_I.png", "figures/s2_stability.png"} <= names
+            "tables/s2_table1_angles.csv", "figures/s2_fig04_mu_I.png", "figures/s2_stability.png",
+            "fits/inertial_shear/polar.json", "fits/inertial_shear/extrapolation.json"} <= names
     probe = Path(smoke_twice[0]) / "results" / "runs" / "inertial_shear" / "probes" / "k1000_n2_e0.05.json"
     refused = json.loads(probe.read_text())
     assert refused["status"] == "refused"  # n_c = 2: dt = t_c/2, a result, not a crash
@@ -69,7 +74,7 @@ def test_continued_run_starts_from_the_end_of_the_run_above(smoke_twice):
     assert continued[0].t == 0.0 and np.array_equal(continued[0].x, above[-1].x)
     with h5py.File(runs / "I0.02.h5") as h5:
         record = read(h5)
-    assert record["params"]["start"] == "0.05" and record["params"]["strain"] == 0.25
+    assert record["params"]["run"] == {"inertial": 0.02, "strain": 0.25, "start": "I0.05"}
 
 
 def test_rigid_limit_repeat_of_the_lowest_run_enters_the_comparison(smoke_twice):
@@ -100,7 +105,7 @@ def test_artifacts_carry_provenance(smoke_twice):
     assert isinstance(record["dirty"], bool) and record["code_version"]
     perf = json.loads((results / "runs" / "plane_shear" / "v1.perf.json").read_text())
     assert perf["particle_steps_per_s"] > 0 and perf["wall_time_s"] > 0
-    fits = json.loads((results / "fits" / "plane_shear" / "mu_I.json").read_text())
+    fits = json.loads((results / "fits" / "plane_shear" / "fits.json").read_text())
     for name in ("mu_prime", "mu_e", "mu_star"):
         report = fits["fits"][name]
         assert set(report["params"]) == {"mu_s", "mu_2", "I0"}
@@ -108,43 +113,75 @@ def test_artifacts_carry_provenance(smoke_twice):
         assert any("points" in why for why in report["why"])
 
 
-def test_report_holds_every_figure_with_its_caption(smoke_twice):
-    snakemake(smoke_twice[0], "--report", "results/report.html")
-    html = (Path(smoke_twice[0]) / "results" / "report.html").read_text(errors="replace")
-    for figure in (Path(smoke_twice[0]) / "results" / "figures").glob("*.png"):
-        assert figure.name in html
+CAPTIONS = ROOT / "rules" / "captions"
+
+
+def caption_problems(path):
+    """docutils' warnings and errors (level >= 2) on caption ``path``: what the report would print in its place."""
+    doc = publish_doctree(path.read_text(), source_path=path.name,
+                          settings_overrides={"report_level": 2, "halt_level": 5, "warning_stream": io.StringIO()})
+    # parsing leaves its messages in the tree, the transforms (substitutions, references) beside it
+    return [m.astext() for m in [*doc.findall(nodes.system_message), *doc.transform_messages] if m["level"] >= 2]
+
+
+def test_every_report_caption_is_clean_restructuredtext():
+    problems = {p.name: caption_problems(p) for p in sorted(CAPTIONS.glob("*.rst"))}
+    assert problems and not any(problems.values()), {name: found for name, found in problems.items() if found}
+
+
+def report_entry(html, path):
+    """The record (name, caption, data, ...) of result ``path`` in a Snakemake report; None when it is not there."""
+    key = json.dumps(path) + ": {"
+    at = html.find(key)
+    return None if at < 0 else json.JSONDecoder().raw_decode(html, at + len(key) - 1)[0]
+
+
+def test_report_renders_every_caption_beside_every_figure_and_table(smoke_twice, tmp_path):
+    snakemake(smoke_twice[0], "--report", str(tmp_path / "report.html"))  # .html: one file (.zip: a folder)
+    html = (tmp_path / "report.html").read_text()
+    # what docutils writes in place of a caption it cannot render:
+    # "System Message: ERROR/3 (...) Undefined substitution referenced: ..."
+    for marker in ("System Message", "Undefined substitution", "ERROR/", "WARNING/"):
+        assert marker not in html, marker
+    results = Path(smoke_twice[0]) / "results"
+    shown = [*results.glob("figures/*.png"), *results.glob("tables/*.csv")]
+    assert {p.parent.name for p in shown} == {"figures", "tables"}
+    for path in shown:
+        entry = report_entry(html, str(path.relative_to(smoke_twice[0])))
+        opening = " ".join((CAPTIONS / f"{path.stem}.rst").read_text().split()[:5])
+        assert entry is not None and " ".join(entry["caption"].split()).startswith(f"<p>{opening}"), path.name
 
 
 def test_slurm_profile_plans_the_paper_scale(tmp_path):
     out = snakemake(tmp_path, "-n", "--profile", str(ROOT / "config" / "profiles" / "slurm"),
                     configfile="paper.yaml").stdout
-    assert "rule plane_shear_run:" in out and "This was a dry-run" in out
+    assert "rule run:" in out and "This was a dry-run" in out
     assert out.count("rule plane_shear_cost:") == 4 and "H96_n25" in out and "H12_n100" not in out
 
 
 def test_default_study_plans_every_stage(tmp_path):
     out = snakemake(tmp_path, "-n", "--cores", "2", configfile="config.yaml").stdout
-    for rule in ("plane_shear_packing", "plane_shear_run", "plane_shear_fields", "plane_shear_rheology",
-                 "s1_fig13_mu_I", "all"):
+    for rule in ("packing", "run", "fields", "steady", "s1_fig13_mu_I", "s1_vs_paper", "all", "inertial_shear_rcp",
+                 "inertial_shear_probe", "inertial_shear_rigid", "s2_vs_paper", "s2_fig04_mu_I", "s2_stability"):
         assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
-    assert out.count("rule plane_shear_run:") == 5
-    for rule in ("inertial_shear_rcp", "inertial_shear_packing", "inertial_shear_probe", "inertial_shear_fields",
-                 "inertial_shear_steady", "inertial_shear_compare", "s2_fig04_mu_I", "s2_stability"):
-        assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
-    assert out.count("rule inertial_shear_run:") == 11  # 9 from the packing, 2 continued
+    assert out.count("rule packing:") == 2 and out.count("rule steady:") == 2
+    config = load(ROOT / "config" / "config.yaml")
+    runs = len(config["plane_shear"]["velocities"]) + len(config["inertial_shear"]["inertial_numbers"]) + len(
+        config["inertial_shear"]["continued"]["inertial_numbers"])
+    assert out.count("rule run:") == runs == 8 + 11  # S1: 8 velocities; S2: 9 from the packing, 2 continued
 
 
 def test_one_target_plans_only_what_it_needs(tmp_path):
     out = snakemake(tmp_path, "-n", "--cores", "2", "results/runs/plane_shear/v1.h5").stdout
-    assert "rule plane_shear_packing:" in out and out.count("rule plane_shear_run:") == 1
-    assert "plane_shear_fields" not in out and "s1_fig13_mu_I" not in out
+    assert out.count("rule packing:") == 1 and out.count("rule run:") == 1
+    assert "rule fields:" not in out and "s1_fig13_mu_I" not in out
 
 
 def test_one_figure_plans_only_its_own_chain(tmp_path):
     out = snakemake(tmp_path, "-n", "--cores", "2", "results/figures/s1_fig13_mu_I.png", configfile="config.yaml").stdout
     rules = {line.split()[1].rstrip(":") for line in out.splitlines() if line.startswith("rule ")}
-    assert rules == {"plane_shear_packing", "plane_shear_run", "plane_shear_fields", "plane_shear_rheology",
-                     "s1_fig13_mu_I"}
+    assert rules == {"packing", "run", "fields", "steady", "s1_fig13_mu_I"}
+    assert "inertial_shear" not in out  # S1's chain only
 
 
 def test_lint_reports_only_the_kept_conda_advice(tmp_path):
@@ -153,10 +190,12 @@ def test_lint_reports_only_the_kept_conda_advice(tmp_path):
     assert lints == {"* Specify a conda environment or container for each rule.:"}  # kept: see README, Linting
 
 
-def test_bad_config_stops_with_the_key(tmp_path):
+@pytest.mark.parametrize("value, message", [("-5", "plane_shear.contact.kappa: -5 is less than the minimum of 10"),
+                                            (".nan", "plane_shear.contact.kappa: nan is not a finite number")])
+def test_bad_config_stops_with_the_key(tmp_path, value, message):
     bad = tmp_path / "bad.yaml"
-    bad.write_text("plane_shear:\n  contact:\n    kappa: -5\n")
+    bad.write_text(f"plane_shear:\n  contact:\n    kappa: {value}\n")
     proc = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path),
                            "-n", "--configfile", str(bad)], capture_output=True, text=True, timeout=300)
     assert proc.returncode != 0
-    assert "plane_shear.contact.kappa" in proc.stdout + proc.stderr
+    assert message in proc.stdout + proc.stderr

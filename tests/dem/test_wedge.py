@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 
 from micromacro.dem import Box, ContactModel, FlatWall, Particles, RigidWall, Simulation, Wedge
-from micromacro.dem.contacts import beta_of_restitution
 from micromacro.dem.engine import forces_and_kick, rebuild
 from tests import naive_dem
 
@@ -202,8 +201,7 @@ def test_wedge_list_equals_naive(theta):
     def check(s):
         """Touching pairs between builds (grains up to half a skin outside the sector) are the naive ones."""
         snap = s.snapshot()
-        lz = snap.box_hi[2] - snap.box_lo[2]
-        touching = naive_dem.pairs_within_wedge(snap.x, snap.radius, theta, lz=lz)
+        touching = naive_dem.pairs_within(snap.x, snap.radius, snap.box_lo, snap.box_hi, snap.periodic, wedge=theta)
         c = snap.contacts
         assert set(zip(c.i.tolist(), c.j.tolist())) == {(i, j) for i, j, _ in touching}
         seam.append(sum(k != 0 for *_, k in touching))
@@ -214,7 +212,8 @@ def test_wedge_list_equals_naive(theta):
     # a fresh build holds exactly the pairs within r_i + r_j + skin, each through its image
     rebuild(sim._ps, sim._boxp, sim._nl, sim._fl, sim._ws, sim.t)
     snap = sim.snapshot()
-    near = naive_dem.pairs_within_wedge(snap.x, snap.radius, theta, extra=SKIN, lz=snap.box_hi[2] - snap.box_lo[2])
+    near = naive_dem.pairs_within(snap.x, snap.radius, snap.box_lo, snap.box_hi, snap.periodic, extra=SKIN,
+                                  wedge=theta)
     assert sum(k != 0 for *_, k in near) >= 10
     assert _list_triples(sim) == near
 
@@ -237,9 +236,9 @@ def test_wedge_forces_equal_naive(theta):
     hist, n_seam = seam_springs()
     assert n_seam >= 2
     m = sim.model
-    F, T, new = naive_dem.forces(snap.x, snap.v, snap.omega, snap.radius, snap.mass, snap.box_lo, snap.box_hi,
-                                 snap.periodic, m.kn, m.kt, m.mu, beta_of_restitution(m.restitution), sim.dt, hist,
-                                 wedge=theta)
+    law = naive_dem.Law(m.kn, m.kt, m.mu, m.damping, m.restitution, m.gamma_n, m.gamma_t, m.frictional)
+    F, T, new, _ = naive_dem.forces(snap.x, snap.v, snap.omega, snap.radius, snap.mass, snap.box_lo, snap.box_hi,
+                                    snap.periodic, law, sim.dt, hist, wedge=theta)
     forces_and_kick(sim._ps, sim._boxp, sim._nl, sim._ws, sim._fl, sim._mdl, sim._bufs, sim.t, sim.dt, 0.0, True)
     f_eng, t_eng = sim._external(sim._ps.f), sim._external(sim._ps.tq)
     scale = np.abs(F).max()

@@ -5,7 +5,9 @@ import pandas as pd
 import pytest
 
 from micromacro.io.snapshot import Snapshot
-from micromacro.scenes import plane_shear as ps
+from micromacro.papers import seed002
+from micromacro.scenes.plane_shear import analysis as ps
+from micromacro.scenes.plane_shear import scene
 
 
 def _column(vx_of_y, height=10, d=1.0):
@@ -34,17 +36,34 @@ def test_layers_and_flowing_fraction_of_a_known_profile():
     assert ps.flowing_fraction(np.array([np.nan, 1.0]), 1.0) == 0.5
 
 
+def test_layer_drift_is_the_mean_displacement_over_the_interval():
+    """Grains of the upper half move +0.3 across the periodic seam in 0.5 s (0.6/s); vibrations do not count."""
+    before = _column(lambda y: np.zeros_like(y))
+    upper = (before.group < 0) & (before.x[:, 1] > 5.0)
+    before.x[upper, 0] = 4.9
+    after_x = before.x.copy()
+    after_x[upper, 0] = 4.9 + 0.3 - 10.0  # crossed the seam at x = 5 (width 10): wrapped to -4.8
+    after = Snapshot(**{**before.__dict__, "t": 0.5, "x": after_x, "v": np.full_like(before.v, 7.0)})
+    edges = ps.layer_edges(before, 1.0)
+    drift = ps.layer_drift(before, after, edges, 10.0)
+    assert np.allclose(drift, np.where(edges[:-1] > 5.0, 0.6, 0.0))  # layer k holds the grain at y = k + 1
+
+
 def test_stage_detection_on_a_synthetic_history():
-    """DH_F reaches 1 at t = 2; then ε̇ = 1 − 0.6 exp(−(t − 2)/τ) with noise: S from 2 + τ ln(0.6/0.05)."""
+    """DH_F reaches 1 at t = 2; ε̇ = 1 − exp(−(t/τ)^β) with noise: S from τ (ln 20)^(1/β), whatever t_T is."""
     t = np.linspace(0, 30, 601)
-    dh_f = np.minimum(t / 2.0, 1.0)
-    tau = 4.0
-    exx = np.where(t < 2, 0.2 * t, 1 - 0.6 * np.exp(-(t - 2) / tau))
-    exx += np.random.default_rng(0).normal(0, 0.03, t.size)
-    stages = ps.detect_stages(t, dh_f, exx)
+    tau, beta = 4.0, 0.8
+    exx = 1 - np.exp(-((t / tau) ** beta)) + np.random.default_rng(0).normal(0, 0.03, t.size)
+    t_S = tau * np.log(20.0) ** (1 / beta)
+    stages = ps.detect_stages(t, np.minimum(t / 2.0, 1.0), exx)
     assert stages["t_T"] == pytest.approx(2.0, abs=0.05)
-    assert stages["t_S"] == pytest.approx(2 + tau * np.log(0.6 / 0.05), rel=0.1)
+    assert stages["t_S"] == pytest.approx(t_S, rel=0.1) and 0 < stages["t_S_err"] < 0.1 * t_S
+    assert abs(stages["t_S"] - t_S) < 3 * stages["t_S_err"]
     assert stages["ordered"] and stages["plateau"] == pytest.approx(1.0, abs=0.01)
+    assert stages["beta"] == pytest.approx(beta, abs=0.1)
+    # the flow reaching the bottom only after the rate has settled: the same t_S, and the order fails
+    late = ps.detect_stages(t, np.where(t >= 25.0, 1.0, 0.5), exx)
+    assert late["t_T"] == pytest.approx(25.0, abs=0.05) and late["t_S"] == stages["t_S"] and not late["ordered"]
 
 
 def test_stage_detection_reports_missing_stages():
@@ -60,14 +79,6 @@ def test_plate_friction_averages_between_snapshots():
     assert np.allclose(out["mu_prime"], out["sigma_t"] / 2.0)
 
 
-def test_comparison_rows_and_verdicts():
-    row = ps._row("x", 1.0, 1.04, bound=0.05)
-    assert row["ok"] is True and row["bound"] == "0.05"
-    assert ps._row("x", 1.0, 1.2, uncertainty=0.11, bound=0.05)["ok"] is True  # statistical error wins
-    assert ps._row("x", 0.3, 0.34, bound=0.1, relative=True)["ok"] is False
-    assert ps._row("x", 6.5, 3.0)["ok"] == ""
-
-
 def test_compare_with_paper_covers_the_reference_numbers():
     n = 40
     t = np.linspace(0, 2, n)
@@ -77,39 +88,62 @@ def test_compare_with_paper_covers_the_reference_numbers():
     stages = {"t_T": 0.4, "t_S": 1.4, "ordered": True}
     law = lambda i, p: p[0] + (p[1] - p[0]) / (p[2] / i + 1)  # noqa: E731
     I = np.array([0.033, 0.07, 0.13])
-    steady = pd.DataFrame({"V_s": [0.5, 1.0, 2.0], "I": I, "mu_e": law(I, ps.PAPER_TABLE2["mu_e"]),
+    steady = pd.DataFrame({"V_s": [0.5, 1.0, 2.0], "I": I, "mu_e": law(I, seed002.TABLE2["mu_e"]),
                            "a_c": [0.34, 0.4, 0.47], "a_n": [0.23, 0.26, 0.3], "a_t": [0.06, 0.07, 0.09],
                            "exx_rate": [0.97, 1.0, 1.03]})
     for key in ("a_c", "a_n", "a_t", "I", "mu_e", "exx_rate"):
         steady[key + "_err"] = 0.0
+    # a run faster than the paper's fastest widens the fits' I range but is not held to the paper's ranges
+    steady = pd.concat([steady, pd.DataFrame([dict(steady.iloc[-1], V_s=6.0, I=0.4, a_c=0.9, mu_e=0.9)])],
+                       ignore_index=True)
     fits = {name: {"params": {k: {"value": v, "stderr": None} for k, v in zip(("mu_s", "mu_2", "I0"), p)},
                    "reliable": True, "why": []}
-            for name, p in ps.PAPER_TABLE2.items()}
-    rows = pd.DataFrame(ps.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
-    assert list(rows.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok"]
-    bounded = rows[rows["ok"] != ""]
-    failed = bounded[bounded["ok"] != True]  # noqa: E712
+            for name, p in seed002.TABLE2.items()}
+    rows = pd.DataFrame(seed002.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
+    assert list(rows.columns) == ["quantity", "paper", "measured", "uncertainty", "bound", "ok", "verdict"]
+    decided = rows[rows["verdict"] != ""].groupby("verdict")["quantity"].apply(list).to_dict()
     # constant series: the initial values are the steady ones, and mu' never exceeds mu_e
-    assert list(failed["quantity"]) == ["Z initial (indicative 10 %)", "B_f^s initial (indicative 0.03)",
-                                        "a_c initial",
-                                        "fraction of T+A snapshots with mu' > mu_e (indicative 0.5)"]
-    scaled = rows.set_index("quantity").loc["t_T x (96 d/H)^2 (s)", "measured"]
+    assert decided["miss"] == ["Z initial (indicative 10 %)", "B_f^s initial (indicative 0.03)", "a_c initial",
+                               "fraction of T+A snapshots with mu' > mu_e (indicative 0.5)"]
+    # within their bounds, but a single run, a single snapshot or a fit without standard errors has no uncertainty
+    assert decided["inconclusive"] == ["t_T x (96 d/H)^2 (s; one run, scatter not estimated)",
+                                       "t_S x (96 d/H)^2 (s)", "a_n initial", "a_t initial"] + [
+        q for q in rows["quantity"] if q.startswith("table 2")]
+    scaled = rows.set_index("quantity").loc["t_T x (96 d/H)^2 (s; one run, scatter not estimated)", "measured"]
     assert scaled == pytest.approx(0.4 * 16)
+    disordered = pd.DataFrame(seed002.compare_with_paper(series, dict(stages, t_S_err=0.01, ordered=False), steady, fits,
+                                                    24.0, 1.0)).set_index("quantity")["verdict"]
+    assert disordered["stages ordered T < A < S (1 = yes; each from its own criterion)"] == "miss"
+    assert disordered["t_S x (96 d/H)^2 (s)"] == "agree"  # 22.4 ± 0.16 against 27 ± 8.1
     # one equivalent-shear-rate row per velocity, and their mean
     exx = rows[rows["quantity"].str.startswith("exx_rate steady at V_s")]
-    assert list(exx["measured"]) == [0.97, 1.0, 1.03]
-    assert rows.set_index("quantity").loc["exx_rate steady, mean over the V_s", "measured"] == pytest.approx(1.0)
+    assert list(exx["measured"]) == [0.97, 1.0, 1.03, 1.03]
+    assert rows.set_index("quantity").loc["a_c steady at highest I", "measured"] == 0.47
+    assert not rows["quantity"].str.contains("V_s = 6\\)").any()  # no table-2 curve row beyond the paper's range
+    assert rows.set_index("quantity").loc["exx_rate steady, mean over the V_s", "measured"] == pytest.approx(1.0075)
     assert (rows["quantity"].str.startswith("table 2")).sum() == 9
     # the same numbers from an unreliable fit fail, and the row says why
     fits["mu_e"] = dict(fits["mu_e"], reliable=False, why=["5 points for 3 free parameters"])
-    rows = pd.DataFrame(ps.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
+    rows = pd.DataFrame(seed002.compare_with_paper(series, stages, steady, fits, 24.0, 1.0))
     table2 = rows[rows["quantity"].str.startswith("table 2 mu_e")]
-    assert len(table2) == 3 and not table2["ok"].any()
+    assert len(table2) == 3 and not table2["ok"].any() and (table2["verdict"] == "unreliable").all()
     assert table2["quantity"].str.contains("fit unreliable: 5 points").all()
 
 
 def test_variant_config_applies_overrides_only():
-    cfg = {"height": 20, "width": 40, "duration": 2.5, "contact": {"kappa": 1e4}, "integration": {"n_c": 50}}
-    out = ps.variant_config(cfg, {"height": 12, "kappa": 1e3})
+    cfg = {"height": 20, "width": 40, "duration": 2.5, "min_strain": 40, "contact": {"kappa": 1e4},
+           "integration": {"n_c": 50}}
+    out = scene.variant_config(cfg, {"height": 12, "kappa": 1e3})
+    assert out["min_strain"] == 0 and cfg["min_strain"] == 40
     assert out["height"] == 12 and out["width"] == 40 and out["contact"]["kappa"] == 1e3
     assert out["integration"]["n_c"] == 50 and cfg["height"] == 20 and cfg["contact"]["kappa"] == 1e4
+
+
+def test_slow_plates_run_to_the_minimum_strain():
+    cell = scene.PlaneShear.from_config({"grains": {"diameter": 1e-3, "polydispersity": 0.2, "density": 2210.0},
+                                      "contact": {"kappa": 1e4, "kt_ratio": 0.5, "mu": 0.4, "restitution": 0.1},
+                                      "integration": {"n_c": 50, "skin": 0.2, "max_overlap": 0.1}, "width": 40,
+                                      "height": 20, "solid_fraction": 0.84, "pressure": 50.0})
+    # plate 0.5 * 20/96 m/s across H = 20 mm: strain 40 takes 7.68 s; at 2.5 m/s strain 40 needs only 1.54 s
+    assert cell.run_duration(0.5, 2.5, 40) == pytest.approx(40 * 0.02 / (0.5 * 20 / 96))
+    assert cell.run_duration(2.5, 2.5, 40) == 2.5 and cell.run_duration(0.5, 2.5, 0) == 2.5
