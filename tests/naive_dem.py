@@ -1,7 +1,8 @@
 """Slow, obvious reference code for the DEM engine's tests (after stumpy's ``tests/naive.py``).
 
-O(N^2) pair search under the minimum image (periodic and Lees–Edwards), the contact law written
-plainly with numpy vectors one contact at a time, and one velocity-Verlet step written out. No
+O(N^2) pair search under the minimum image (periodic and Lees–Edwards) or over the explicit
+rotated images of a periodic wedge, the contact law written plainly with numpy vectors one contact
+at a time, and one velocity-Verlet step written out. No
 code is shared with :mod:`micromacro.dem`. Conventions as the engine's
 (:mod:`micromacro.dem.contacts`): ``n`` from i to j, force by i on j, ``v_c = v_j - v_i -
 (r_i w_i + r_j w_j) x n``; a flat wall k is contact partner ``j = -1 - k`` with ``n = -side e_axis``.
@@ -9,6 +10,29 @@ code is shared with :mod:`micromacro.dem`. Conventions as the engine's
 from dataclasses import dataclass
 
 import numpy as np
+
+
+def rot_z(a, angle):
+    """Vector(s) ``a`` [..., 3] rotated by ``angle`` about the z axis (a plain rotation matrix)."""
+    c, s = np.cos(angle), np.sin(angle)
+    R = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    return np.asarray(a, float) @ R.T
+
+
+def wedge_images(xi, xj, angle, lz=None):
+    """Every image ``R(k angle) x_j`` (k = -1, 0, 1; z periodic with length ``lz`` if given) as
+    (k, separation from x_i); ``xj`` may be [..., 3]."""
+    out = []
+    for k in (-1, 0, 1):
+        d = rot_z(xj, k * angle) - xi
+        if lz is not None:
+            d[..., 2] -= lz * np.round(d[..., 2] / lz)
+        out.append((k, d))
+    return out
+
+
+def _wedge_lz(lo, hi, periodic):
+    return float(hi[2] - lo[2]) if periodic[2] else None
 
 
 def min_image(d, lo, hi, periodic, le_rate=0.0, offset=0.0):
@@ -27,9 +51,20 @@ def min_image(d, lo, hi, periodic, le_rate=0.0, offset=0.0):
     return d, s
 
 
-def pairs_within(x, radius, lo, hi, periodic, le_rate=0.0, offset=0.0, extra=0.0):
-    """Set of (i, j), i < j, with ``|x_j - x_i| < r_i + r_j + extra`` (minimum image), by brute force."""
+def pairs_within(x, radius, lo, hi, periodic, le_rate=0.0, offset=0.0, extra=0.0, wedge=None):
+    """Set of (i, j), i < j, with ``|x_j - x_i| < r_i + r_j + extra`` (minimum image), by brute force.
+
+    With ``wedge`` (the opening angle of a periodic wedge about z, 3D): the set of (i, j, k), i < j,
+    with ``|R(k wedge) x_j - x_i| < r_i + r_j + extra`` over the explicit images (:func:`wedge_images`).
+    """
     out = set()
+    if wedge is not None:
+        lz = _wedge_lz(lo, hi, periodic)
+        for i in range(len(x)):
+            for k, d in wedge_images(x[i], x[i + 1:], wedge, lz):
+                near = np.nonzero((d * d).sum(1) < (radius[i] + radius[i + 1:] + extra) ** 2)[0]
+                out.update((i, i + 1 + int(m), k) for m in near)
+        return out
     for i in range(len(x)):
         d, _ = min_image(x[i + 1:] - x[i], lo, hi, periodic, le_rate, offset)
         near = np.nonzero((d * d).sum(1) < (radius[i] + radius[i + 1:] + extra) ** 2)[0]
@@ -111,7 +146,7 @@ def _torque(r, nrm, ftv):
 
 
 def forces(x, v, omega, radius, mass, lo, hi, periodic, law, dt, hist, le_rate=0.0, offset=0.0, group=None,
-           flat=()):
+           flat=(), wedge=None):
     """Contact forces and torques of all touching pairs and flat-wall contacts.
 
     Parameters
@@ -120,17 +155,21 @@ def forces(x, v, omega, radius, mass, lo, hi, periodic, law, dt, hist, le_rate=0
         The velocities the contact law sees (the engine's dashpot velocities).
     law : Law
     hist : dict
-        ``{(i, j): spring}`` oriented from i to j (j = -1 - k for flat wall k); missing: zero.
+        ``{(i, j): spring}`` oriented from i to j (j = -1 - k for flat wall k), in i's frame; missing: zero.
     group : ndarray [n], optional
         Glued grains (``>= 0``) have infinite mass in contacts (``m_eff = m_free``; the plain
         ``m_i m_j / (m_i + m_j)`` between two walls) and no contacts within their own wall.
     flat : sequence of (axis, position, side)
         Flat walls; the wall contact sees ``v_j = 0``, ``m_eff = m_i``.
+    wedge : float, optional
+        Opening angle of a periodic wedge about z (3D): j is seen through its image ``R(k wedge)
+        x_j`` (:func:`pairs_within`), with v_j and omega_j turned alike, and the force and torque on
+        j turned back by ``-k wedge``.
 
     Returns
     -------
     F : ndarray [n, dim], T : ndarray [n, dr] (dr = omega's), new_hist : dict, pair_force : dict
-        ``pair_force[(i, j)]``: the force by i on j (by the grain on the wall for flat walls).
+        ``pair_force[(i, j)]``: the force by i on j (by the grain on the wall for flat walls), in i's frame.
     """
     n, dim = x.shape
     L = np.asarray(hi, float) - np.asarray(lo, float)
@@ -140,24 +179,34 @@ def forces(x, v, omega, radius, mass, lo, hi, periodic, law, dt, hist, le_rate=0
     T = np.zeros((n, omega.shape[1]))
     rot = omega.shape[1] > 0
     new, pf = {}, {}
-    for i, j in sorted(pairs_within(x, radius, lo, hi, periodic, le_rate, offset)):
+    if wedge is None:
+        pairs = [(i, j, 0) for i, j in pairs_within(x, radius, lo, hi, periodic, le_rate, offset)]
+    else:
+        pairs = pairs_within(x, radius, lo, hi, periodic, wedge=wedge)
+    for i, j, k in sorted(pairs):
         if group[i] >= 0 and group[i] == group[j]:
             continue
-        d, s = min_image(x[j] - x[i], lo, hi, periodic, le_rate, offset)
+        if wedge is None:
+            d, s = min_image(x[j] - x[i], lo, hi, periodic, le_rate, offset)
+            vj, wj = v[j], omega[j]
+        else:
+            d, s = dict(wedge_images(x[i], x[j], wedge, _wedge_lz(lo, hi, periodic)))[k], 0
+            vj, wj = rot_z(v[j], k * wedge), (rot_z(omega[j], k * wedge) if rot else omega[j])
         dist = np.linalg.norm(d)
         nrm = d / dist
         meff = 1.0 / (inv[i] + inv[j]) if inv[i] + inv[j] > 0 else mass[i] * mass[j] / (mass[i] + mass[j])
-        vrel = v[j] - v[i]
+        vrel = vj - v[i]
         vrel[0] += s * le_rate * L[1]
-        w = radius[i] * omega[i] + radius[j] * omega[j] if rot else np.zeros(1 if dim == 2 else 3)
+        w = radius[i] * omega[i] + radius[j] * wj if rot else np.zeros(1 if dim == 2 else 3)
         f, ftv, new[(i, j)] = law.contact(nrm, radius[i] + radius[j] - dist, vrel, w[0] if dim == 2 else w,
                                           meff, hist.get((i, j), 0.0 if dim == 2 else np.zeros(3)), dt)
-        F[j] += f
+        F[j] += rot_z(f, -k * wedge) if k else f
         F[i] -= f
         pf[(i, j)] = f
         if rot:
             T[i] += _torque(radius[i], nrm, ftv)
-            T[j] += _torque(radius[j], nrm, ftv)
+            tj = _torque(radius[j], nrm, ftv)
+            T[j] += rot_z(tj, -k * wedge) if k else tj
     for k, (axis, position, side) in enumerate(flat):
         for i in range(n):
             h = (x[i, axis] - position) * side
