@@ -9,12 +9,12 @@ def window_start(times, steady_from):
     return steady_from * times[-1]
 
 
-def block_error(values, n_blocks=5):
-    """Standard error of the mean of a correlated series from ``n_blocks`` contiguous block means."""
-    return float(block_stats(values, lambda mean: mean, n_blocks)[1])
+def block_mean(values, n_blocks=5):
+    """Mean of a correlated series and its standard error from ``n_blocks`` contiguous block means."""
+    mean, err = block_stats(values, lambda m: m, n_blocks)
+    return float(mean), float(err)
 
 
 def steady_mean(series, key, t_from):
     """Mean of ``series[key]`` over t ≥ ``t_from`` and its block standard error."""
-    values = np.asarray(series[key], dtype=float)[series["t"] >= t_from]
-    return float(values.mean()), float(block_error(values))
+    return block_mean(np.asarray(series[key], dtype=float)[series["t"] >= t_from])

@@ -4,7 +4,7 @@ import numpy as np
 
 from ...analysis.bulk import bulk_mask
 from ...analysis.polar import pooled_histogram
-from ...analysis.steady import steady_mean
+from ...analysis.steady import block_mean, steady_mean
 from ...cg.average import block_stats
 from ...packing import BOTTOM, TOP
 from ...papers.seed002 import PAPER_HEIGHT
@@ -61,7 +61,7 @@ def steady_rheology(fields, bulk, snapshots, series, t_from, scene, n_blocks=5):
     steady = series["t"] >= t_from
     sn, st = series["sigma_n"][steady], series["sigma_t"][steady]
     row["mu_prime"], row["mu_prime_err"] = block_stats(np.column_stack([st, sn]), lambda m: m[0] / m[1], n_blocks)
-    row["exx_rate"], row["exx_rate_err"] = block_stats(series["exx_rate"][steady], lambda m: m, n_blocks)
+    row["exx_rate"], row["exx_rate_err"] = block_mean(series["exx_rate"][steady], n_blocks)
     aniso = [anisotropy_tensor(s) for s in snapshots]
     networks = [strong_weak(s) for s in snapshots]
     per_snapshot = {"a_c": [a.a_c for a in aniso], "a_n": [a.a_n for a in aniso], "a_t": [a.a_t for a in aniso],
@@ -70,7 +70,7 @@ def steady_rheology(fields, bulk, snapshots, series, t_from, scene, n_blocks=5):
                     "N_w": [n.N_w for n in networks], "R_s": [n.R_s for n in networks],
                     "B_s": [n.B_s for n in networks]}
     for name, values in per_snapshot.items():
-        row[name], row[name + "_err"] = block_stats(np.asarray(values, dtype=float), lambda m: m, n_blocks)
+        row[name], row[name + "_err"] = block_mean(np.asarray(values, dtype=float), n_blocks)
     row["phi"] = fields.data["volume_fraction"][bulk].mean()
     return {k: float(v) for k, v in row.items()}
 
