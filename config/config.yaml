@@ -97,6 +97,35 @@ inertial_shear:           # scene S2: inertial shear of frictionless disks betwe
     n_cs: [2, 3, 5, 10, 50]           # n_c = 2 is refused by the engine (dt >= t_c/2)
     restitutions: [0.01, 0.2]
 
+split_bottom:             # scene S3: the 3D split-bottom ring shear cell (seed 001; docs/split_bottom.md)
+  enabled: true
+  threads: 1              # one thread per run, the runs side by side
+  cell:
+    inner_radius: 0.04    # m: the paper's 0.0147 moved out inside the static zone (the band does not move)
+    slit_radius: 0.085
+    outer_radius: 0.110
+    filling_height: 0.04  # H (m): ~3 600 grains in the 9.6 deg wedge
+    wedge_angle: null     # the smallest the engine allows at R_i (9.6 deg)
+  grains: {diameter: 2.2e-3, size_ratio: 2.0, density: 2000.0}
+  contact: {kn: 100.0, restitution: 0.5, mu: 0.0, kt_ratio: 0.2857142857142857}
+  gravity: 10.0
+  frequency: 0.05         # 1/s: five times the paper's, still slow (docs/split_bottom.md: I ~ 5e-3 in the band)
+  walls: {bottom_coverage: 0.45, side_coverage: 0.2}
+  integration: {n_c: 25, skin: 0.2, max_overlap: 0.1}
+  packing: {solid_fraction: 0.65, loose_fraction: 0.35, ke_threshold: 1.0e-5, check_every: 0.02, max_time: 3.0, max_overlap: 0.25}
+  shear: {turns: 0.6, series_per_turn: 2000, snapshots_per_turn: 200, max_overlap: 0.3}
+  probes:                 # the same 0.6 turns: twice the rate, then twice the wedge at that rate
+    f0.1: {frequency: 0.1}
+    f0.1_wedge2: {frequency: 0.1, wedge_factor: 2}
+  coarse_grain: {kernel: gaussian, width: 1.0, dr: 0.0025, dz: 0.0028, window_turns: 0.254, blocks: 5}
+  analysis:
+    surface_depth: 2.0
+    surface_dr: 0.0025
+    min_pressure: 100.0
+    anisotropy: {bins_per_decade: 4, quantile: 0.1, min_points: 8}
+    kernel_widths: [0.5, 1.0, 2.0]
+    kernel_every: 2
+
 rheometer:                # homogeneous simple shear at fixed p of the other scenes' grains (seed 000's element test)
   enabled: true           # build its figures and tables in `rule all`
   threads: 1              # one thread per run, two runs at once (boxes of 400 grains)

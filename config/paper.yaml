@@ -90,6 +90,18 @@ inertial_shear:           # scene S2 as published (seed 004, disks): ~1e12 parti
     n_cs: [2, 3, 5, 10, 50]
     restitutions: [0.01, 0.2]
 
+split_bottom:             # seed 001 as published: the quarter ring, 34 518 grains, 50 s at 0.01/s (cluster)
+  enabled: true
+  threads: 8
+  cell: {inner_radius: 0.0147, slit_radius: 0.085, outer_radius: 0.110, filling_height: 0.04, wedge_angle: 1.5707963267948966}
+  grains: {diameter: 2.2e-3, size_ratio: 2.0, density: 2000.0}
+  contact: {kn: 100.0, restitution: 0.5, mu: 0.0, kt_ratio: 0.2857142857142857}
+  gravity: 10.0
+  frequency: 0.01         # ~3e6 steps of ~35 000 grains: 1e11 particle-steps, ~4 h on one core
+  shear: {turns: 0.5, series_per_turn: 2000, snapshots_per_turn: 120, max_overlap: 0.3}
+  probes: {}
+  coarse_grain: {kernel: gaussian, width: 0.5, dr: 0.0025, dz: 0.0028, window_turns: 0.254, blocks: 5}
+
 rheometer:                # seed 000's element test over the paper's grid (cluster: one SLURM job per run)
   enabled: true
   threads: 2

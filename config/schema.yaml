@@ -201,6 +201,127 @@ properties:
           kappas: {type: array, items: {type: number, minimum: 10}, default: [1.0e+2, 1.0e+3, 1.0e+4, 1.0e+5], description: "kappa values"}
           n_cs: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [2, 3, 5, 10, 50], description: "dt = t_c/n_c values (n_c <= 2 is refused by the engine)"}
           restitutions: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, default: [0.01, 0.2], description: "restitution values"}
+  split_bottom:
+    type: object
+    additionalProperties: false
+    description: "Scene S3: the 3D split-bottom ring shear cell (seed 001; docs/split_bottom.md), a periodic wedge of the ring, frictionless or weakly frictional spheres under gravity, the outer wall and the bottom beyond the slit rotating."
+    default: {}
+    properties:
+      enabled: {type: boolean, default: true, description: "build this scene's figures and tables in rule all"}
+      threads: {type: integer, minimum: 1, default: 1, description: "threads per split-bottom run (the runs run side by side)"}
+      cell:
+        type: object
+        additionalProperties: false
+        description: "The ring (m)"
+        default: {}
+        properties:
+          inner_radius: {type: number, exclusiveMinimum: 0, default: 0.04, description: "inner wall R_i (paper 0.0147; moved outwards inside the static zone, docs/split_bottom.md)"}
+          slit_radius: {type: number, exclusiveMinimum: 0, default: 0.085, description: "slit R_s between the still and the rotating bottom"}
+          outer_radius: {type: number, exclusiveMinimum: 0, default: 0.110, description: "outer wall R_o"}
+          filling_height: {type: number, exclusiveMinimum: 0, default: 0.04, description: "filling height H the number of grains is set for (the packing's own H is measured)"}
+          wedge_angle: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "opening of the periodic wedge (rad); null: the smallest the engine allows at R_i"}
+      grains:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "Spheres, diameters uniform in [d_min, d_max]"
+        properties:
+          diameter: {type: number, exclusiveMinimum: 0, default: 2.2e-3, description: "mean diameter d (m)"}
+          size_ratio: {type: number, minimum: 1, default: 2.0, description: "d_max/d_min"}
+          density: {type: number, exclusiveMinimum: 0, default: 2000.0, description: "material density (kg/m^3)"}
+      contact:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "Linear spring-dashpot (micromacro.dem.ContactModel.linear)"
+        properties:
+          kn: {type: number, exclusiveMinimum: 0, default: 100.0, description: "normal stiffness k_n (N/m)"}
+          restitution: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5, description: "normal restitution e of the dashpot"}
+          mu: {type: number, minimum: 0, default: 0.0, description: "Coulomb friction mu_p (seed 001: 0, seed 003: 0.01); 0 runs without rotation"}
+          kt_ratio: {type: number, minimum: 0, maximum: 1, default: 0.2857142857142857, description: "k_t/k_n where mu_p > 0"}
+      gravity: {type: number, exclusiveMinimum: 0, default: 10.0, description: "g along -z (m/s^2; seed 003's 10)"}
+      frequency: {type: number, exclusiveMinimum: 0, default: 0.05, description: "rotation f of the outer parts (1/s; paper 0.01), Omega = 2 pi f"}
+      walls:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "Walls of glued grains"
+        properties:
+          bottom_coverage: {type: number, exclusiveMinimum: 0, maximum: 0.9, default: 0.45, description: "projected area fraction of the bottom's glued layer"}
+          side_coverage: {type: number, exclusiveMinimum: 0, maximum: 0.9, default: 0.2, description: "area fraction of the cylinders' glued grains"}
+      integration:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          n_c: {type: number, minimum: 5, default: 25, description: "dt = t_c/n_c (t_c of the lightest pair)"}
+          skin: {type: number, exclusiveMinimum: 0, default: 0.2, description: "Verlet skin in units of d"}
+          max_overlap: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.1, description: "default guard (fraction of a pair's mean diameter); the packing and the shear runs set their own"}
+      packing:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "Pour and settle (split_bottom.scene.make_packing)"
+        properties:
+          solid_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.74, default: 0.65, description: "expected solid fraction that sets the number of grains for H"}
+          loose_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.35, description: "solid fraction of the random loose start"}
+          ke_threshold: {type: number, exclusiveMinimum: 0, default: 1.0e-5, description: "settled when E_kin per free grain < this times m g d"}
+          check_every: {type: number, exclusiveMinimum: 0, default: 0.02, description: "simulated seconds between checks"}
+          max_time: {type: number, exclusiveMinimum: 0, default: 3.0, description: "longest settling (s); an error beyond"}
+          max_overlap: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.25, description: "guard while the grains land"}
+      shear:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "The shear runs, measured in turns of the outer parts (the band is rate-independent in the slow regime)"
+        properties:
+          turns: {type: number, exclusiveMinimum: 0, default: 0.6, description: "turns of each run (seed 001: 50 s at 0.01/s, 0.5 turns)"}
+          series_per_turn: {type: integer, minimum: 10, default: 2000, description: "series samples (torques, loads) per turn"}
+          snapshots_per_turn: {type: integer, minimum: 2, default: 200, description: "snapshots per turn"}
+          max_overlap: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.3, description: "guard of the shear runs (grains pinched at the slit reach 0.25)"}
+      probes:
+        type: object
+        default: {}
+        description: "name -> a run that differs from the main one: another frequency, or a wedge wedge_factor times as wide (its own packing)"
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          minProperties: 1
+          properties:
+            frequency: {type: number, exclusiveMinimum: 0}
+            wedge_factor: {type: number, minimum: 1}
+      coarse_grain:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "Axisymmetric coarse-graining of the steady window (micromacro.cg.axisymmetric)"
+        properties:
+          kernel: {enum: [gaussian, lucy, heaviside], default: gaussian, description: "kernel"}
+          width: {type: number, exclusiveMinimum: 0, default: 1.0, description: "kernel width w in units of d"}
+          dr: {type: number, exclusiveMinimum: 0, default: 0.0025, description: "radial grid spacing (m; seed 001's cells)"}
+          dz: {type: number, exclusiveMinimum: 0, default: 0.0028, description: "vertical grid spacing (m)"}
+          window_turns: {type: number, exclusiveMinimum: 0, default: 0.254, description: "steady window: the last this many turns of each run (seed 001: 25.4 s at 0.01/s)"}
+          steady_from: {type: number, minimum: 0, exclusiveMaximum: 1, default: 0.5, description: "filled at validation: 1 - window_turns/shear.turns"}
+          blocks: {type: integer, minimum: 2, default: 5, description: "blocks for the standard errors"}
+      analysis:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          surface_depth: {type: number, exclusiveMinimum: 0, default: 2.0, description: "surface band: grains within this many d of the surface"}
+          surface_dr: {type: number, exclusiveMinimum: 0, default: 0.0025, description: "radial bins of the surface profile (m)"}
+          min_pressure: {type: number, minimum: 0, default: 100.0, description: "cells with p below (Pa) left out of the stress analyses (seed 001)"}
+          anisotropy:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: "lower envelope of s_D against the shear path"
+            properties:
+              bins_per_decade: {type: integer, minimum: 1, default: 4, description: "logarithmic bins of l_gamma per decade"}
+              quantile: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5, default: 0.1, description: "the envelope: this quantile of s_D per bin"}
+              min_points: {type: integer, minimum: 3, default: 8, description: "least cells per bin"}
+          kernel_widths: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0}, default: [0.5, 1.0, 2.0], description: "kernel widths (d) of the kernel-width study of the main run"}
+          kernel_every: {type: integer, minimum: 1, default: 2, description: "the kernel-width study uses every this-many-th snapshot of the window"}
   rheometer:
     type: object
     additionalProperties: false

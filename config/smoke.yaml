@@ -90,6 +90,16 @@ inertial_shear:           # scene S2 at a toy size
     n_cs: [2]             # refused by the engine
     restitutions: [0.2]
 
+split_bottom:             # scene S3 at a toy size: a shallow ring of ~550 grains, a fraction of a turn
+  enabled: true
+  cell: {inner_radius: 0.06, filling_height: 0.012}
+  frequency: 0.25
+  shear: {turns: 0.04, series_per_turn: 2000, snapshots_per_turn: 500}
+  probes:
+    f0.5: {frequency: 0.5}
+  coarse_grain: {window_turns: 0.024, blocks: 3}
+  analysis: {kernel_widths: [1.0, 2.0], kernel_every: 2, anisotropy: {min_points: 4}}
+
 rheometer:                # homogeneous shear at fixed p of the other scenes' grains (seed 000's element test)
   enabled: true
   materials:

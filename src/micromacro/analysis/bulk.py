@@ -47,9 +47,10 @@ def bulk_only(snapshot, band):
     return Snapshot(**{**snapshot.__dict__, "group": group})
 
 
-def gap_profile(snapshots, cfg, logger):
+def gap_profile(snapshots, cfg, logger, meta=None):
     """Time average (with block errors) of the coarse-grained profiles across the gap of ``snapshots``
-    (:func:`micromacro.cg.profile` along y on :func:`profile_grid`); ``cfg``: ``grains`` and ``coarse_grain``."""
+    (:func:`micromacro.cg.profile` along y on :func:`profile_grid`); ``cfg``: ``grains`` and ``coarse_grain``
+    (the run's provenance ``meta`` is not needed)."""
     from .. import cg
 
     d, opts = cfg["grains"]["diameter"], cfg["coarse_grain"]

@@ -51,7 +51,7 @@ def _check_same(first, other, k):
         raise ValueError(f"time_average: fields {k} differ from fields 0 in geometry, grid, kernel or width")
 
 
-def time_average(fields_list, n_blocks=None):
+def time_average(fields_list, n_blocks=None, keep_blocks=False):
     """Average per-snapshot fields over a time window, with standard errors from block averages.
 
     Parameters
@@ -62,6 +62,9 @@ def time_average(fields_list, n_blocks=None):
     n_blocks : int, optional
         Number of contiguous blocks B (2 <= B <= number of snapshots); default
         ``min(10, K)``. With a single snapshot no errors are given.
+    keep_blocks : bool
+        Keep the block averages (``blocks``), for the errors of quantities derived
+        from the fields (:func:`block_error`).
 
     Returns
     -------
@@ -85,7 +88,20 @@ def time_average(fields_list, n_blocks=None):
         parts = [_mean(first, [fields_list[k] for k in idx]) for idx in np.array_split(np.arange(count), blocks)]
         out.errors = {name: np.std([p.data[name] for p in parts], axis=0, ddof=1) / np.sqrt(blocks)
                       for name in out.data}
+        if keep_blocks:
+            out.blocks = parts
     return out
+
+
+def block_error(fields, derive):
+    """``derive(fields)`` of time-averaged fields and its standard error from the spread of ``derive`` over
+    the kept block averages (:func:`time_average` with ``keep_blocks``): std_B(ddof=1)/sqrt(B); NaN without
+    blocks. ``derive`` returns a number or an array."""
+    value = np.asarray(derive(fields), dtype=float)
+    if len(fields.blocks) < 2:
+        return value, np.full(value.shape, np.nan)
+    spread = np.array([derive(b) for b in fields.blocks], dtype=float)
+    return value, spread.std(axis=0, ddof=1) / np.sqrt(len(fields.blocks))
 
 
 def block_stats(samples, derive, n_blocks):

@@ -71,6 +71,9 @@ class Fields:
     errors : dict of str -> ndarray
         Standard errors of the time averages (block averages), same shapes; empty
         for one snapshot.
+    blocks : list of Fields
+        The block averages behind ``errors`` where they were kept
+        (:func:`micromacro.cg.time_average` with ``keep_blocks``); else empty.
     attrs : dict
         Geometry parameters and averaging facts: ``axis``, ``period``,
         ``image_velocity`` (velocity of the periodic image above, m/s, [D]),
@@ -87,6 +90,7 @@ class Fields:
     units: dict
     errors: dict = field(default_factory=dict)
     attrs: dict = field(default_factory=dict)
+    blocks: list = field(default_factory=list)
 
     @property
     def shape(self):
@@ -277,7 +281,7 @@ def fields_to_h5(group, fields):
     Layout: group attributes ``schema``, ``geometry``, ``kernel``, ``width`` (m),
     ``components`` (comma-separated) and every entry of ``fields.attrs``;
     subgroups ``grid/<coord>`` (attribute ``units = "m"``), ``data/<name>`` and
-    ``errors/<name>`` (attribute ``units``).
+    ``errors/<name>`` (attribute ``units``); kept block averages in ``blocks/<k>``, each in this layout.
     """
     if fields.geometry not in GEOMETRIES:
         raise ValueError(f"fields_to_h5: unknown geometry {fields.geometry!r}")
@@ -295,6 +299,10 @@ def fields_to_h5(group, fields):
         g = group.create_group(sub, track_order=True)
         for name, arr in arrays.items():
             create_dataset(g, name, np.asarray(arr, dtype=np.float64)).attrs["units"] = fields.units[name]
+    if fields.blocks:
+        blocks = group.create_group("blocks", track_order=True)
+        for k, part in enumerate(fields.blocks):
+            fields_to_h5(blocks.create_group(str(k)), part)
     return group
 
 
@@ -325,4 +333,5 @@ def fields_from_h5(group):
         units=units,
         errors=errors,
         attrs=attrs,
+        blocks=[fields_from_h5(group["blocks"][str(k)]) for k in range(len(group["blocks"]))] if "blocks" in group else [],
     )

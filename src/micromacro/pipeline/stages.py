@@ -18,7 +18,7 @@ from ..progress import get_logger
 from ..runner import clear_checkpoint, write_run
 from ..scenes import SCENES
 from ..scenes.base import resolve
-from .common import perf, read_fields, read_scene, stage_seed
+from .common import perf, read_fields, read_provenance, read_scene, stage_seed
 
 
 def _scene(wildcards):
@@ -68,14 +68,15 @@ def run(inputs, outputs, params, wildcards, log=None, threads=1):
 
 
 def fields(inputs, outputs, params, wildcards, log=None, threads=1):
-    """Time-averaged coarse-grained fields of the run's steady window (the scene's ``fields`` hook)."""
+    """Time-averaged coarse-grained fields of the run's steady window (the scene's ``fields`` hook, given the
+    run's provenance record)."""
     from .. import cg
 
     spec = _scene(wildcards)
     logger = get_logger(f"{spec.name}_fields", log)
     t_from = window_start(runfile.snapshot_times(inputs["run"]), params["scene"]["coarse_grain"]["steady_from"])
     snapshots = runfile.read_snapshots(inputs["run"], t_min=t_from)
-    fields = spec.hook("fields")(snapshots, params["scene"], logger)
+    fields = spec.hook("fields")(snapshots, params["scene"], logger, read_provenance(inputs["run"]))
     with atomic_h5(outputs["fields"]) as h5:
         attach(h5, provenance(params, t_from=t_from, n_snapshots=len(snapshots)))
         cg.fields_to_h5(h5.create_group("profile"), fields)

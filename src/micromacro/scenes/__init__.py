@@ -6,8 +6,9 @@ Adding a scene: its package with its ``SPEC``, a config section with its schema,
 from .inertial_shear import SPEC as INERTIAL_SHEAR
 from .plane_shear import SPEC as PLANE_SHEAR
 from .rheometer import SPEC as RHEOMETER
+from .split_bottom import SPEC as SPLIT_BOTTOM
 
-SCENES = {spec.name: spec for spec in (PLANE_SHEAR, INERTIAL_SHEAR, RHEOMETER)}
+SCENES = {spec.name: spec for spec in (PLANE_SHEAR, INERTIAL_SHEAR, SPLIT_BOTTOM, RHEOMETER)}
 PRODUCTS = ("micromacro.pipeline.stages:figure", "micromacro.pipeline.stages:table")
 
 

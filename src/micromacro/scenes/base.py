@@ -96,10 +96,11 @@ class Scene:
     runs : callable
         Its config section -> list of :class:`Run`.
     hooks : dict
-        ``module:function`` of the generic stages' scene-specific parts: ``packing(cfg, rng,
-        logger[, name]) -> (snapshot, stats)`` (``name``: a named packing, :attr:`Run.packing`), ``shear(cfg, run, start, logger, checkpoint) -> (sim,
-        series, snapshots, wall s, CPU s, stats)``, ``fields(snapshots, cfg, logger) -> Fields``,
-        ``steady_row(scene, provenance, fields, snapshots, series, t_from, cfg) -> dict``.
+        ``module:function`` of the generic stages' scene-specific parts:
+        ``packing(cfg, rng, logger[, name]) -> (snapshot, stats)`` (``name``: a named packing,
+        :attr:`Run.packing`), ``shear(cfg, run, start, logger, checkpoint) -> (sim, series, snapshots,
+        wall s, CPU s, stats)``, ``fields(snapshots, cfg, logger, meta) -> Fields`` (``meta``: the run's
+        provenance), ``steady_row(scene, provenance, fields, snapshots, series, t_from, cfg) -> dict``.
     fits : tuple of micromacro.analysis.fitting.Fit
         The laws fitted to its steady table.
     steady_order : str or None

@@ -72,9 +72,10 @@ def shear(cfg, run, start, logger, checkpoint):
     return out.sim, out.series, out.snapshots, out.wall, out.cpu, stats
 
 
-def fields(snapshots, cfg, logger):
+def fields(snapshots, cfg, logger, meta=None):
     """Time-averaged profile across the box (y) of the window's snapshots (kernel width and spacing in units of
-    the grains' mean diameter): the homogeneity check (no shear band)."""
+    the grains' mean diameter): the homogeneity check (no shear band); the run's provenance ``meta`` is not
+    needed."""
     from ... import cg
 
     opts, d = cfg["coarse_grain"], 2.0 * float(np.mean(snapshots[0].radius))

@@ -59,11 +59,11 @@ def band_inertial_number(scene, rc, w, depth, solid_fraction):
     return rate * scene.d / np.sqrt(solid_fraction * scene.gravity * depth)
 
 
-def band_by_height(fields, scene, min_points=6):
+def band_by_height(fields, scene, min_points=6, top=np.inf):
     """Seed 001's erf law fitted at every height of time-averaged axisymmetric fields
     (:func:`micromacro.cg.axisymmetric`, then :func:`micromacro.cg.time_average`): v_φ(r, z)/(r Ω) across the
     grid's r where the density is at least half its largest value at that height, weighted by its standard
-    errors where the fields have them.
+    errors where the fields have them; heights 0 < z ≤ ``top`` (m) only.
 
     Returns
     -------
@@ -77,6 +77,8 @@ def band_by_height(fields, scene, min_points=6):
     rho = fields.data["density"]
     rows = []
     for k, zk in enumerate(z):
+        if not 0.0 < zk <= top:
+            continue
         ok = rho[:, k] >= 0.5 * rho[:, k].max()
         if ok.sum() < min_points:
             continue
@@ -85,3 +87,140 @@ def band_by_height(fields, scene, min_points=6):
         rows.append({"z": float(zk), "Rc": report.values["Rc"], "Rc_err": report.stderr["Rc"],
                      "W": report.values["W"], "W_err": report.stderr["W"], "reliable": report.reliable})
     return rows
+
+
+# --------------------------------------------------------------------- the band over time
+def band_record(snapshots, scene, height, depth, dr, n_blocks):
+    """The surface band through a run: :func:`band_fit` of the :func:`surface_profile` of ``n_blocks``
+    consecutive blocks of ``snapshots``. Returns per block ``t`` (its mid time, s), ``Rc``, ``Rc_err``,
+    ``W``, ``W_err`` (m)."""
+    rows = []
+    for block in np.array_split(np.arange(len(snapshots)), n_blocks):
+        part = [snapshots[k] for k in block]
+        band, _ = band_fit(surface_profile(part, scene, height, depth, dr))
+        rows.append({"t": 0.5 * (part[0].t + part[-1].t), **band})
+    return rows
+
+
+def drift(t, values, errors):
+    """Least-squares slope of ``values`` against ``t`` over a window, as the change across it (slope × span)
+    with its standard error (from the values' errors, or their scatter where those are missing): the
+    "flat over the window" check of seed 001's steady state."""
+    t, y = np.asarray(t, float), np.asarray(values, float)
+    e = np.asarray(errors, float)
+    w = 1.0 / e**2 if np.all(np.isfinite(e) & (e > 0)) else np.ones_like(y)
+    tm = np.sum(w * t) / np.sum(w)
+    sxx = np.sum(w * (t - tm) ** 2)
+    slope = np.sum(w * (t - tm) * y) / sxx
+    if np.all(np.isfinite(e) & (e > 0)):
+        err = 1.0 / np.sqrt(sxx)
+    else:
+        resid = y - np.mean(y) - slope * (t - tm)
+        err = np.sqrt(np.sum(resid**2) / max(len(y) - 2, 1) / sxx)
+    span = t.max() - t.min()
+    return float(slope * span), float(err * span)
+
+
+# --------------------------------------------------------------------- stress in the band
+def cell_analysis(fields, scene):
+    """Per grid cell of axisymmetric fields (components (r, φ, z)): the stress descriptors of
+    :func:`micromacro.micro.stress.stress_analysis` (flow φ, gradient r: ``tau`` = sqrt(σ_rφ² + σ_zφ²),
+    ``sigma_D``, ``s_D``, ``p``, ``lambda_sigma``), the shear rate γ̇ = sqrt(γ̇_r² + γ̇_z²) (1/s; seed 001
+    eq. 1, i.e. twice the strain-rate tensor's D_rφ, D_zφ), the shear-plane tilt θ = arccos(γ̇_r/γ̇) (rad),
+    the inertial number I = γ̇ d/sqrt(p/ρ_p) (seed 001 eq. 4) and the fabric's deviator
+    (:func:`fabric_deviator`), each [gr, gz]."""
+    from ...micro.stress import shear_plane_tilt, stress_analysis
+
+    stress = stress_analysis(fields.data["stress"], flow_axis=1, gradient_axis=0)
+    rate = fields.data["shear_rate"]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        inertial = rate * scene.d / np.sqrt(stress.p / scene.density)
+    return {"p": stress.p, "tau": stress.tau, "sigma_D": stress.sigma_D, "s_D": stress.s_D,
+            "lambda_sigma": stress.lambda_sigma, "shear_rate": rate, "inertial": inertial,
+            "tilt": shear_plane_tilt(fields.data["strain_rate"], flow_axis=1, reference_axis=0),
+            "fabric_deviator": fabric_deviator(fields.data["fabric"])}
+
+
+def fabric_deviator(fabric):
+    """F_dev = sqrt(3/2 F':F') of a fabric tensor field [..., 3, 3] (F' its deviator; seed 003 eq. 4)."""
+    dev = fabric - np.trace(fabric, axis1=-2, axis2=-1)[..., None, None] / 3.0 * np.eye(3)
+    return np.sqrt(1.5 * np.sum(dev * dev, axis=(-2, -1)))
+
+
+def band_cells(fields, rows, min_pressure, scene):
+    """Mask [gr, gz] of the cells inside the band, |r − R_c(z)| ≤ W(z) at the heights of reliable ``rows``
+    (:func:`band_by_height`), with pressure p ≥ ``min_pressure`` (Pa; seed 001 leaves out p < 100 Pa)."""
+    r, z = fields.grid["r"], fields.grid["z"]
+    mask = np.zeros((r.size, z.size), bool)
+    by_z = {row["z"]: row for row in rows if row["reliable"]}
+    p = cell_analysis(fields, scene)["p"]
+    for k, zk in enumerate(z):
+        row = by_z.get(float(zk))
+        if row is not None:
+            mask[:, k] = np.abs(r - row["Rc"]) <= row["W"]
+    return mask & (p >= min_pressure)
+
+
+def macroscopic_friction(fields, mask, scene):
+    """μ_macro: the slope of |τ| against p through the origin over the cells of ``mask``, Σ|τ|p/Σp²
+    (seed 001 fig. 3's yield line |τ| = μ_macro p), and σ_D/|τ| there, Σσ_D p/Σ|τ|p (seed 001: σ_D ≳ |τ|)."""
+    cells = cell_analysis(fields, scene)
+    p, tau, sd = cells["p"][mask], cells["tau"][mask], cells["sigma_D"][mask]
+    return np.array([np.sum(tau * p) / np.sum(p * p), np.sum(sd * p) / np.sum(tau * p)])
+
+
+def shear_path(fields, window):
+    """The shear path l_γ = Δt γ̇ of every cell (seed 001 eq. 5), Δt the averaging window (s)."""
+    return window * fields.data["shear_rate"]
+
+
+def anisotropy_envelope(l, s, bins_per_decade, quantile, min_points):
+    """The lower envelope of s_D against l_γ: in logarithmic bins of l (``bins_per_decade``), the ``quantile``
+    of s_D of the bins with at least ``min_points`` cells. Returns (l at the bins' geometric centres, the
+    quantile, its standard error sqrt(q(1 − q)/n)/f(x_q) with the density f at the quantile taken from a
+    normal of the bin's spread)."""
+    from scipy.stats import norm
+
+    ok = np.isfinite(l) & np.isfinite(s) & (l > 0)
+    l, s = l[ok], s[ok]
+    if l.size == 0:
+        return np.zeros(0), np.zeros(0), np.zeros(0)
+    lo, hi = np.floor(np.log10(l.min()) * bins_per_decade), np.ceil(np.log10(l.max()) * bins_per_decade)
+    edges = 10.0 ** (np.arange(lo, hi + 1) / bins_per_decade)
+    centres, values, errors = [], [], []
+    for a, b in zip(edges[:-1], edges[1:]):
+        inside = s[(l >= a) & (l < b)]
+        if inside.size < min_points:
+            continue
+        centres.append(np.sqrt(a * b))
+        values.append(np.quantile(inside, quantile))
+        errors.append(np.std(inside, ddof=1) * np.sqrt(quantile * (1 - quantile) / inside.size)
+                      / norm.pdf(norm.ppf(quantile)))
+    return np.array(centres), np.array(values), np.array(errors)
+
+
+def anisotropy_fits(l, s, mu_macro, opts):
+    """Seed 001's relaxation of the anisotropy with the shear path, with μ_macro held at the band's:
+    the lower bound s_D ≥ μ_macro[1 − exp(−l_γ^α)] (eq. 6) fitted to the envelope of
+    :func:`anisotropy_envelope` (α free, and α = 1 for comparison), and eq. 8 fitted to every cell (s_D⁰ and α
+    free). Returns {name: FitReport}; ``opts``: ``bins_per_decade``, ``quantile``, ``min_points``."""
+    lc, q, qe = anisotropy_envelope(l, s, opts["bins_per_decade"], opts["quantile"], opts["min_points"])
+    ok = np.isfinite(l) & np.isfinite(s) & (l > 0)
+    return {"envelope": fit("stretched_exp_lower", lc, q, qe, fix={"mu": mu_macro}),
+            "envelope_alpha1": fit("stretched_exp_lower", lc, q, qe, fix={"mu": mu_macro, "alpha": 1.0}),
+            "relaxation": fit("stretched_exp", l[ok], s[ok], fix={"mu": mu_macro})}, (lc, q, qe)
+
+
+# --------------------------------------------------------------------- balances
+def cylinder_torque(fields, radius, wedge):
+    """Axial torque (N m) transmitted through the cylinder r = ``radius`` of the wedge (angle ``wedge``, rad)
+    by the coarse-grained stress: the torque of the grains outside r on those inside,
+    T(r) = −Θ r² ∫ σ_φr(r, z) dz (σ compressive positive, force component φ on the surface of normal e_r),
+    interpolated linearly in r and integrated over the whole z grid (trapezoid; the grid spans the kernel's
+    support). In steady state it equals the torque of the grains on the still walls inside r."""
+    r, z = fields.grid["r"], fields.grid["z"]
+    s = fields.data["stress"][:, :, 1, 0]
+    k = int(np.clip(np.searchsorted(r, radius) - 1, 0, r.size - 2))
+    a = (radius - r[k]) / (r[k + 1] - r[k])
+    column = (1 - a) * s[k] + a * s[k + 1]
+    return float(-wedge * radius**2 * np.trapezoid(column, z))

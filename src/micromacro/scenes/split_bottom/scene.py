@@ -113,14 +113,14 @@ class SplitBottom:
     @classmethod
     def from_config(cls, cfg, **override):
         """From (a stage's part of) the validated ``split_bottom`` section (SI units, the Verlet skin
-        ``integration.skin`` in d as in the other scenes); ``cell.wedge_angle`` null takes
-        :meth:`smallest_wedge`; ``override`` replaces fields."""
+        ``integration.skin`` in d as in the other scenes; ``frequency`` 0 where the stage does not read it);
+        ``cell.wedge_angle`` null takes :meth:`smallest_wedge`; ``override`` replaces fields."""
         cell, g, c, i, p = cfg["cell"], cfg["grains"], cfg["contact"], cfg["integration"], cfg["packing"]
         values = dict(inner_radius=cell["inner_radius"], slit_radius=cell["slit_radius"],
                       outer_radius=cell["outer_radius"], height=cell["filling_height"], wedge_angle=np.nan,
                       d=g["diameter"], size_ratio=g["size_ratio"], density=g["density"], kn=c["kn"],
                       restitution=c["restitution"], mu=c["mu"], kt_ratio=c["kt_ratio"], gravity=cfg["gravity"],
-                      frequency=cfg["frequency"], bottom_coverage=cfg["walls"]["bottom_coverage"],
+                      frequency=cfg.get("frequency", 0.0), bottom_coverage=cfg["walls"]["bottom_coverage"],
                       side_coverage=cfg["walls"]["side_coverage"], n_c=i["n_c"], skin=i["skin"] * g["diameter"],
                       max_overlap=i["max_overlap"], solid_fraction=p["solid_fraction"],
                       loose_fraction=p["loose_fraction"])
@@ -390,21 +390,29 @@ def make_packing(scene, rng, opts, progress=lambda sim, ke: None):
 def series_sample(sim):
     """One series entry of a shear run: ``t`` (s), ``ke`` (J, free grains), ``torque`` [4] (N m: the axial
     torque on each glued wall, by group), ``cylinder_torque`` [2] (N m: on the inner and outer cylinder),
-    ``max_overlap`` (of a pair's mean diameter). In steady state the torques on the still parts (groups
-    0, 2, the inner cylinder) balance those on the moving ones."""
+    ``load`` [4] (N: the downward force of the grains on each glued wall, by group), ``plane_load`` and
+    ``cylinder_load`` [2] (N: on the plane z = 0 and the cylinders), ``max_overlap`` (of a pair's mean
+    diameter). In steady state the torques on the still parts (groups 0, 2, the inner cylinder) balance those
+    on the moving ones, and the loads add up to the free grains' weight."""
     m = sim.measure()
     return {"t": sim.t, "ke": m["kinetic_energy"], "torque": m["wall_torque"][:, 2].copy(),
-            "cylinder_torque": m["cylinder_wall_torque"].copy(), "max_overlap": m["max_overlap"]}
+            "cylinder_torque": m["cylinder_wall_torque"].copy(), "load": -m["wall_force"][:, 2],
+            "plane_load": -float(m["flat_wall_force"][0, 2]), "cylinder_load": -m["cylinder_wall_force"][:, 2],
+            "max_overlap": m["max_overlap"]}
 
 
-def shear(scene, packed, duration, series_every, snapshot_every, max_overlap=None, progress=None):
+def shear(scene, packed, duration, series_every, snapshot_every, max_overlap=None, progress=None, checkpoint=None,
+          key=""):
     """The shear run: from the settled ``packed`` state, the moving bottom, the outer wall and the outer
     cylinder at Ω (:func:`simulation`) for ``duration`` s, the series every ``series_every`` s and a snapshot
-    every ``snapshot_every`` s (:func:`micromacro.runner.drive`). Returns its
+    every ``snapshot_every`` s (:func:`micromacro.runner.drive`, resumable from ``checkpoint`` under ``key``);
+    ``progress(total_steps, n_particles)`` makes its :class:`~micromacro.progress.Progress`. Returns its
     :class:`~micromacro.runner.RunOutput`."""
     from ...runner import drive
 
     sim = simulation(scene, packed, omega=scene.omega, max_overlap=max_overlap)
     every = max(1, int(round(series_every / sim.dt)))
     snaps = every * max(1, int(round(snapshot_every / (every * sim.dt))))
-    return drive(sim, snaps * int(round(duration / (snaps * sim.dt))), every, snaps, series_sample, progress)
+    total = snaps * int(round(duration / (snaps * sim.dt)))
+    return drive(sim, total, every, snaps, series_sample, progress and progress(total, sim.n),
+                 checkpoint=checkpoint, key=key)
