@@ -98,7 +98,7 @@ split_bottom:             # scene S3 at a toy size: a shallow ring of ~550 grain
   probes:
     f0.5: {frequency: 0.5}
   coarse_grain: {window_turns: 0.024, blocks: 3}
-  analysis: {kernel_widths: [1.0, 2.0], kernel_every: 2, anisotropy: {min_points: 4}}
+  analysis: {min_pressure: 20.0, kernel_widths: [1.0, 2.0], kernel_every: 2, anisotropy: {min_points: 4}}
 
 rheometer:                # homogeneous shear at fixed p of the other scenes' grains (seed 000's element test)
   enabled: true

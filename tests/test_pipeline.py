@@ -62,6 +62,10 @@ def test_smoke_chain_builds_every_stage(smoke_twice):
             "fits/inertial_shear/steady.csv", "fits/inertial_shear/fits.json", "tables/s2_vs_paper.csv",
             "tables/s2_table1_angles.csv", "figures/s2_fig04_mu_I.png", "figures/s2_stability.png",
             "fits/inertial_shear/polar.json", "fits/inertial_shear/extrapolation.json"} <= names
+    assert {"packings/split_bottom.h5", "runs/split_bottom/main.h5", "runs/split_bottom/f0.5.h5",
+            "fields/split_bottom/main.h5", "fits/split_bottom/steady.csv", "fits/split_bottom/band.json",
+            "fits/split_bottom/kernels.json", "tables/s3_vs_paper.csv", "tables/s3_checks.csv",
+            "figures/s3_fig2_strain_rate.png", "figures/s3_fig5_shear_path.png", "figures/s3_band.png"} <= names
     probe = Path(smoke_twice[0]) / "results" / "runs" / "inertial_shear" / "probes" / "k1000_n2_e0.05.json"
     refused = json.loads(probe.read_text())
     assert refused["status"] == "refused"  # n_c = 2: dt = t_c/2, a result, not a crash
@@ -180,15 +184,18 @@ def test_default_study_plans_every_stage(tmp_path):
     for rule in ("packing", "run", "fields", "steady", "s1_fig13_mu_I", "s1_vs_paper", "all", "inertial_shear_rcp",
                  "inertial_shear_probe", "inertial_shear_rigid", "s2_vs_paper", "s2_fig04_mu_I", "s2_stability"):
         assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
-    assert out.count("rule packing:") == 2 and out.count("rule steady:") == 3  # S1, S2, the rheometer
-    assert out.count("rule packing_named:") == 4  # the rheometer's two materials and two probe box sizes
+    assert out.count("rule packing:") == 3 and out.count("rule steady:") == 4  # S1, S2, S3, the rheometer
+    # the rheometer's two materials and two probe box sizes, S3's wedge probe
+    assert out.count("rule packing_named:") == 5
     config = load(ROOT / "config" / "config.yaml")
     runs = len(config["plane_shear"]["velocities"]) + len(config["inertial_shear"]["inertial_numbers"]) + len(
         config["inertial_shear"]["continued"]["inertial_numbers"])
     assert runs == 8 + 11  # S1: 8 velocities; S2: 9 from the packing, 2 continued
     rheometer = SCENES["rheometer"].runs(config["rheometer"])
     assert len(rheometer) == 18 + 8 + 4  # S2's grains 3 x 6, S1's 2 x 4, four probes
-    assert out.count("rule run:") == runs + len(rheometer)
+    split_bottom = SCENES["split_bottom"].runs(config["split_bottom"])
+    assert len(split_bottom) == 3  # the main run, twice its rate, twice its rate in a wedge twice as wide
+    assert out.count("rule run:") == runs + len(rheometer) + len(split_bottom)
 
 
 def test_one_target_plans_only_what_it_needs(tmp_path):

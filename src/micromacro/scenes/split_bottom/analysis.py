@@ -137,7 +137,7 @@ def cell_analysis(fields, scene):
         inertial = rate * scene.d / np.sqrt(stress.p / scene.density)
     return {"p": stress.p, "tau": stress.tau, "sigma_D": stress.sigma_D, "s_D": stress.s_D,
             "lambda_sigma": stress.lambda_sigma, "shear_rate": rate, "inertial": inertial,
-            "tilt": shear_plane_tilt(fields.data["strain_rate"], flow_axis=1, reference_axis=0),
+            "tilt": shear_plane_tilt(fields.data["strain_rate"], flow_axis=1, reference_axis=0)[0],
             "fabric_deviator": fabric_deviator(fields.data["fabric"])}
 
 
@@ -175,10 +175,11 @@ def shear_path(fields, window):
 
 
 def anisotropy_envelope(l, s, bins_per_decade, quantile, min_points):
-    """The lower envelope of s_D against l_γ: in logarithmic bins of l (``bins_per_decade``), the ``quantile``
-    of s_D of the bins with at least ``min_points`` cells. Returns (l at the bins' geometric centres, the
-    quantile, its standard error sqrt(q(1 − q)/n)/f(x_q) with the density f at the quantile taken from a
-    normal of the bin's spread)."""
+    """The lower envelope of s_D against l_γ: in logarithmic bins of l (``bins_per_decade``) with at least
+    ``min_points`` cells, the ``quantile`` q of s_D, placed at the median l of the cells at or below it (s_D
+    rises with l, so a bin's lowest values sit at its low-l end: the bin's centre would put the envelope too
+    far right where s_D is steep). Returns (l, the quantile, its standard error sqrt(q(1 − q)/n)/f(x_q) with
+    the density f at the quantile taken from a normal of the bin's spread)."""
     from scipy.stats import norm
 
     ok = np.isfinite(l) & np.isfinite(s) & (l > 0)
@@ -187,28 +188,34 @@ def anisotropy_envelope(l, s, bins_per_decade, quantile, min_points):
         return np.zeros(0), np.zeros(0), np.zeros(0)
     lo, hi = np.floor(np.log10(l.min()) * bins_per_decade), np.ceil(np.log10(l.max()) * bins_per_decade)
     edges = 10.0 ** (np.arange(lo, hi + 1) / bins_per_decade)
-    centres, values, errors = [], [], []
+    where, values, errors = [], [], []
     for a, b in zip(edges[:-1], edges[1:]):
-        inside = s[(l >= a) & (l < b)]
-        if inside.size < min_points:
+        inside = (l >= a) & (l < b)
+        if inside.sum() < min_points:
             continue
-        centres.append(np.sqrt(a * b))
-        values.append(np.quantile(inside, quantile))
-        errors.append(np.std(inside, ddof=1) * np.sqrt(quantile * (1 - quantile) / inside.size)
+        value = np.quantile(s[inside], quantile)
+        where.append(np.median(l[inside & (s <= value)]))
+        values.append(value)
+        errors.append(np.std(s[inside], ddof=1) * np.sqrt(quantile * (1 - quantile) / inside.sum())
                       / norm.pdf(norm.ppf(quantile)))
-    return np.array(centres), np.array(values), np.array(errors)
+    return np.array(where), np.array(values), np.array(errors)
 
 
 def anisotropy_fits(l, s, mu_macro, opts):
     """Seed 001's relaxation of the anisotropy with the shear path, with μ_macro held at the band's:
     the lower bound s_D ≥ μ_macro[1 − exp(−l_γ^α)] (eq. 6) fitted to the envelope of
-    :func:`anisotropy_envelope` (α free, and α = 1 for comparison), and eq. 8 fitted to every cell (s_D⁰ and α
-    free). Returns {name: FitReport}; ``opts``: ``bins_per_decade``, ``quantile``, ``min_points``."""
+    :func:`anisotropy_envelope` (α free; the figure draws α = 1 beside it), and eq. 8 fitted to every cell
+    (s_D⁰ and α free); ``opts``: ``bins_per_decade``, ``quantile``, ``min_points``. Returns ({name: FitReport}, the envelope
+    (l, s_D, error)); a fit with fewer points than two more than its free parameters is left out (too few
+    points to judge it), and so is every fit where μ_macro is not a number."""
     lc, q, qe = anisotropy_envelope(l, s, opts["bins_per_decade"], opts["quantile"], opts["min_points"])
     ok = np.isfinite(l) & np.isfinite(s) & (l > 0)
-    return {"envelope": fit("stretched_exp_lower", lc, q, qe, fix={"mu": mu_macro}),
-            "envelope_alpha1": fit("stretched_exp_lower", lc, q, qe, fix={"mu": mu_macro, "alpha": 1.0}),
-            "relaxation": fit("stretched_exp", l[ok], s[ok], fix={"mu": mu_macro})}, (lc, q, qe)
+    reports = {}
+    if np.isfinite(mu_macro) and lc.size >= 3:
+        reports["envelope"] = fit("stretched_exp_lower", lc, q, qe, fix={"mu": mu_macro})
+    if np.isfinite(mu_macro) and ok.sum() >= 4:
+        reports["relaxation"] = fit("stretched_exp", l[ok], s[ok], fix={"mu": mu_macro})
+    return reports, (lc, q, qe)
 
 
 # --------------------------------------------------------------------- balances
@@ -224,3 +231,27 @@ def cylinder_torque(fields, radius, wedge):
     a = (radius - r[k]) / (r[k + 1] - r[k])
     column = (1 - a) * s[k] + a * s[k + 1]
     return float(-wedge * radius**2 * np.trapezoid(column, z))
+
+
+def kernel_correction(studies, d):
+    """Per height present at every kernel width of ``studies`` ([{width (d), heights: band_by_height rows}]):
+    the weighted line W² = W₀² + c w² (w in m) → W₀ (m, the band width the kernel does not widen; NaN where
+    W₀² < 0) with its standard error, and c with its (a Gaussian kernel of standard deviation w widens
+    ½[1 + erf(x/W)] to ½[1 + erf(x/sqrt(W² + 2w²))]: c = 2)."""
+    tables = [{row["z"]: row for row in s["heights"]} for s in studies]
+    common = sorted(set.intersection(*[set(t) for t in tables]))
+    out = []
+    for z in common:
+        w2 = np.array([(s["width"] * d) ** 2 for s in studies])
+        W = np.array([t[z]["W"] for t in tables])
+        We = np.array([t[z]["W_err"] if t[z]["W_err"] else np.nan for t in tables])
+        sigma = 2 * W * We
+        weights = 1 / sigma**2 if np.all(np.isfinite(sigma) & (sigma > 0)) else np.ones_like(W)
+        a = np.column_stack([np.ones_like(w2), w2]) * np.sqrt(weights)[:, None]
+        coef, *_ = np.linalg.lstsq(a, W**2 * np.sqrt(weights), rcond=None)
+        cov = np.linalg.inv(a.T @ a)
+        w0sq = coef[0]
+        w0 = float(np.sqrt(w0sq)) if w0sq > 0 else np.nan
+        out.append({"z": z, "W0": w0, "W0_err": float(np.sqrt(cov[0, 0]) / (2 * w0)) if w0sq > 0 else np.nan,
+                    "c": float(coef[1]), "c_err": float(np.sqrt(cov[1, 1])), "W": W.tolist()})
+    return out

@@ -182,13 +182,98 @@ def steady_row(scene, meta, fields, snapshots, series, t_from, cfg):
     stress, fits, _ = stress_summary(scene, fields, band["heights"], window, cfg)
     row = {"run": meta["params"]["run"]["name"], "frequency": scene.frequency,
            "wedge_deg": float(np.degrees(scene.wedge_angle)), "grains": stats["n_grains"],
-           "filling_height": stats["filling_height"], "Rc_law": scene.surface_centre(stats["filling_height"]),
+           "filling_height": stats["filling_height"], "slit_radius": scene.slit_radius,
+           "Rc_law": scene.surface_centre(stats["filling_height"]),
            "window": window, "window_turns": window * scene.frequency}
     row.update({k: v for k, v in band.items() if k not in ("heights", "record")})
     row.update(stress)
     for name, key in (("alpha", "envelope"), ("alpha_relaxation", "relaxation")):
-        row[name], row[f"{name}_err"] = fits[key].values["alpha"], fits[key].stderr["alpha"]
-        row[f"{name}_reliable"] = fits[key].reliable
+        report = fits.get(key)
+        row[name] = report.values["alpha"] if report else np.nan
+        row[f"{name}_err"] = report.stderr["alpha"] if report else np.nan
+        row[f"{name}_reliable"] = bool(report and report.reliable)
     row.update(balance_summary(scene, fields, _window_series(series, t_from), stats))
     row.update(particle_steps=stats["particle_steps"], max_overlap=stats["max_overlap"])
     return row
+
+
+def _run_parts(run_path, fields_path, cfg):
+    """The scene, provenance, fields, window snapshots and series of one run."""
+    from ...io import runfile
+    from ...pipeline.common import read_fields, read_provenance
+
+    meta = read_provenance(run_path)
+    fields, t_from = read_fields(fields_path)
+    scene = scene_of(meta["params"]["scene"], meta["params"]["run"])
+    return scene, meta, fields, runfile.read_snapshots(run_path, t_min=t_from), runfile.read_series(run_path), t_from
+
+
+def _band_entry(run_path, fields_path, cfg):
+    """One run's entry of ``band.json``: :func:`band_summary` (per height, through the window), the band
+    through the whole run (:func:`.analysis.band_record` over blocks of ``coarse_grain.blocks`` snapshots'
+    length), the sub-windows' μ_macro, R_c and W (the window's first k blocks, for the cost chart), and the
+    anisotropy's envelope and fits (:func:`stress_summary`)."""
+    from ... import cg
+    from ...io import runfile
+
+    scene, meta, fields, snapshots, series, t_from = _run_parts(run_path, fields_path, cfg)
+    height, opts = meta["stats"]["filling_height"], cfg["analysis"]
+    window = snapshots[-1].t - snapshots[0].t
+    band = band_summary(scene, fields, snapshots, height, cfg)
+    stress, fits, envelope = stress_summary(scene, fields, band["heights"], window, cfg)
+    everything = runfile.read_snapshots(run_path)
+    per_block = len(snapshots) / cfg["coarse_grain"]["blocks"]
+    through = an.band_record(everything, scene, height, opts["surface_depth"] * scene.d, opts["surface_dr"],
+                             max(2, int(round(len(everything) / per_block))))
+    sub = []
+    blocks = cfg["coarse_grain"]["blocks"]
+    for k in range(1, blocks + 1):
+        part = cg.time_average(fields.blocks[:k]) if k > 1 else fields.blocks[0]
+        count = int(round(k * per_block))
+        band_k, _ = an.band_fit(an.surface_profile(snapshots[:count], scene, height, opts["surface_depth"] * scene.d,
+                                                   opts["surface_dr"]))
+        mask = an.band_cells(part, band["heights"], opts["min_pressure"], scene)
+        mu, _ = an.macroscopic_friction(part, mask, scene)
+        sub.append({"blocks": k, "t_end": snapshots[count - 1].t, "mu_macro": float(mu), **band_k})
+    return {"run": meta["params"]["run"]["name"], "t_from": t_from, "duration": meta["stats"]["duration"],
+            "frequency": scene.frequency, "wedge_angle": scene.wedge_angle, "filling_height": height,
+            "d": scene.d, "density": scene.density, "min_pressure": opts["min_pressure"],
+            "window": window, "heights": band["heights"], "window_record": band["record"], "record": through,
+            "sub_windows": sub, "stress": stress, "fits": {name: r.to_dict() for name, r in fits.items()},
+            "envelope": {"l": envelope[0].tolist(), "s_D": envelope[1].tolist(), "err": envelope[2].tolist()}}
+
+
+def band(inputs, outputs, params, wildcards, log=None, threads=1):
+    """``band.json``: :func:`_band_entry` of every run."""
+    logger = get_logger("split_bottom_band", log)
+    entries = []
+    for run_path, fields_path in zip(inputs["runs"], inputs["fields"]):
+        entries.append(_band_entry(run_path, fields_path, params["scene"]))
+        logger.info("%s: R_c = %.5g m, W = %.4g m at the surface; mu_macro = %.4g", run_path,
+                    entries[-1]["window_record"][-1]["Rc"], entries[-1]["window_record"][-1]["W"],
+                    entries[-1]["stress"]["mu_macro"])
+    write_json(outputs["band"], {"provenance": provenance(params), "runs": entries})
+
+
+def kernels(inputs, outputs, params, wildcards, log=None, threads=1):
+    """The kernel-width study of the main run: its window's fields at each width w of
+    ``analysis.kernel_widths`` (every ``analysis.kernel_every``-th snapshot), the band per height at each, and
+    per height the line W² = W₀² + c w² through them: W₀ the band width corrected for the kernel (a Gaussian
+    of standard deviation w widens an erf profile of width W to sqrt(W² + 2w²): c = 2 expected)."""
+    from ...analysis.steady import window_start
+    from ...io import runfile
+    from ...pipeline.common import read_provenance
+
+    logger = get_logger("split_bottom_kernels", log)
+    cfg = params["scene"]
+    meta = read_provenance(inputs["run"])
+    scene = scene_of(meta["params"]["scene"], meta["params"]["run"])
+    t_from = window_start(runfile.snapshot_times(inputs["run"]), cfg["coarse_grain"]["steady_from"])
+    snapshots = runfile.read_snapshots(inputs["run"], t_min=t_from)[:: cfg["analysis"]["kernel_every"]]
+    widths = sorted(cfg["analysis"]["kernel_widths"])
+    studies = []
+    for w in widths:
+        f = coarse_grain(snapshots, cfg, scene, w, logger)
+        studies.append({"width": w, "heights": an.band_by_height(f, scene, top=meta["stats"]["filling_height"])})
+    write_json(outputs["kernels"], {"provenance": provenance(params), "d": scene.d, "studies": studies,
+                                    "corrected": an.kernel_correction(studies, scene.d)})
