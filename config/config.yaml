@@ -125,6 +125,7 @@ split_bottom:             # scene S3: the 3D split-bottom ring shear cell (seed 
     anisotropy: {bins_per_decade: 4, quantile: 0.1, min_points: 8}
     kernel_widths: [0.5, 1.0, 2.0]
     kernel_every: 2
+    torque_width: 0.1     # d: the torque through r = R_s peaks at the slit within a grain
 
 rheometer:                # homogeneous simple shear at fixed p of the other scenes' grains (seed 000's element test)
   enabled: true           # build its figures and tables in `rule all`

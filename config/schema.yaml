@@ -322,6 +322,7 @@ properties:
               min_points: {type: integer, minimum: 3, default: 8, description: "least cells per bin"}
           kernel_widths: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0}, default: [0.5, 1.0, 2.0], description: "kernel widths (d) of the kernel-width study of the main run"}
           kernel_every: {type: integer, minimum: 1, default: 2, description: "the kernel-width study uses every this-many-th snapshot of the window"}
+          torque_width: {type: number, exclusiveMinimum: 0, default: 0.1, description: "kernel width (d) of the torque through the cylinder r = R_s of the coarse-grained stress (the torque peaks at the slit within a grain)"}
   rheometer:
     type: object
     additionalProperties: false

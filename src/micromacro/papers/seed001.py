@@ -16,8 +16,8 @@ ALPHA = 0.5
 #: The comparison's bounds (module docstring).
 BOUNDS = {"mu_macro": 0.02, "alpha": 0.15, "sigmaD_over_tau": 0.1, "Rc_fraction": 0.1}
 #: The checks' bounds, fixed with them: the torques on the still and the moving parts balance to 2 % of the
-#: still one's, the coarse-grained torque through r = R_s matches it to 5 %, the walls carry the free grains'
-#: weight to 1 %; over the window R_c moves by less than the comparison's bound (1.3 mm at the default H), W
+#: still one's, the coarse-grained torque through r = R_s (a narrow kernel at the slit) matches it to 5 %, the
+#: walls carry the free grains' weight to 1 %; over the window R_c moves by less than the comparison's bound (1.3 mm at the default H), W
 #: by less than 10 % and the torque by less than 5 %.
 CHECKS = {"torque_balance": 0.02, "torque_cg": 0.05, "load": 0.01, "W_drift": 0.1, "torque_drift": 0.05}
 
@@ -61,8 +61,8 @@ def s3_checks(table, cfg=None):
     for _, r in frame.iterrows():
         still = r["torque_still"]
         checks = [
-            ("torque: (still + moving)/still", (still + r["torque_moving"]) / still,
-             np.hypot(r["torque_still_err"], r["torque_moving_err"]) / abs(still), CHECKS["torque_balance"]),
+            ("torque: (still + moving)/still", r["torque_sum"] / still, r["torque_sum_err"] / abs(still),
+             CHECKS["torque_balance"]),
             ("torque through r = R_s of the coarse-grained stress / still - 1", r["torque_cg"] / still - 1.0,
              np.hypot(r["torque_cg_err"] / still, r["torque_cg"] * r["torque_still_err"] / still**2),
              CHECKS["torque_cg"]),

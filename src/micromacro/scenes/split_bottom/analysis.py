@@ -104,19 +104,18 @@ def band_record(snapshots, scene, height, depth, dr, n_blocks):
 
 def drift(t, values, errors):
     """Least-squares slope of ``values`` against ``t`` over a window, as the change across it (slope × span)
-    with its standard error (from the values' errors, or their scatter where those are missing): the
-    "flat over the window" check of seed 001's steady state."""
-    t, y = np.asarray(t, float), np.asarray(values, float)
-    e = np.asarray(errors, float)
-    w = 1.0 / e**2 if np.all(np.isfinite(e) & (e > 0)) else np.ones_like(y)
+    with its standard error: from the values' errors scaled by the Birge ratio sqrt(χ²/(n − 2)) where the
+    scatter exceeds them (the band wanders collectively beyond each block's fit error), or from the scatter
+    alone where errors are missing. The "flat over the window" check of seed 001's steady state."""
+    t, y, e = np.asarray(t, float), np.asarray(values, float), np.asarray(errors, float)
+    weighted = bool(np.all(np.isfinite(e) & (e > 0)))
+    w = 1.0 / e**2 if weighted else np.ones_like(y)
     tm = np.sum(w * t) / np.sum(w)
     sxx = np.sum(w * (t - tm) ** 2)
     slope = np.sum(w * (t - tm) * y) / sxx
-    if np.all(np.isfinite(e) & (e > 0)):
-        err = 1.0 / np.sqrt(sxx)
-    else:
-        resid = y - np.mean(y) - slope * (t - tm)
-        err = np.sqrt(np.sum(resid**2) / max(len(y) - 2, 1) / sxx)
+    intercept = np.sum(w * y) / np.sum(w)
+    ratio = np.sum(w * (y - intercept - slope * (t - tm)) ** 2) / max(len(y) - 2, 1)
+    err = np.sqrt((max(ratio, 1.0) if weighted else ratio) / sxx)
     span = t.max() - t.min()
     return float(slope * span), float(err * span)
 
@@ -219,6 +218,24 @@ def anisotropy_fits(l, s, mu_macro, opts):
 
 
 # --------------------------------------------------------------------- balances
+def slit_torque(snapshots, scene, width, n_blocks):
+    """The torque through the cylinder r = R_s of the coarse-grained stress (:func:`cylinder_torque`) from a
+    narrow kernel (``width`` in d) at R_s alone, on a z grid of half its width, averaged over ``snapshots``
+    with its block error: the torque T(r) the grains transmit peaks at the slit within about a grain (still
+    bottom grains' contacts end at R_s − r, moving ones' begin at R_s + r), so a kernel of the fields' width d
+    smears the peak and reads 10–15 % low. Returns (T, its standard error) in N m."""
+    from ... import cg
+
+    w = width * scene.d
+    top = max(float(np.max(s.x[s.group < 0, 2] + s.radius[s.group < 0])) for s in snapshots)
+    z = np.arange(-3 * w, top + 3 * w, 0.5 * w)
+    r = np.array([scene.slit_radius - w, scene.slit_radius, scene.slit_radius + w])
+    fields = cg.time_average([cg.axisymmetric(s, r, z, width=w, wedge=scene.wedge_angle) for s in snapshots],
+                             n_blocks=min(n_blocks, len(snapshots)), keep_blocks=True)
+    value, err = cg.block_error(fields, lambda f: np.array([cylinder_torque(f, scene.slit_radius, scene.wedge_angle)]))
+    return float(value[0]), float(err[0])
+
+
 def cylinder_torque(fields, radius, wedge):
     """Axial torque (N m) transmitted through the cylinder r = ``radius`` of the wedge (angle ``wedge``, rad)
     by the coarse-grained stress: the torque of the grains outside r on those inside,

@@ -150,25 +150,25 @@ def stress_summary(scene, fields, rows, window, cfg):
     return scalars, reports, envelope
 
 
-def balance_summary(scene, fields, series, stats):
+def balance_summary(scene, snapshots, series, stats, cfg):
     """The window's balances: the torques of the grains on the still parts (the still bottom, the inner wall
-    and cylinder) and on the moving ones, the torque through the cylinder r = R_s of the coarse-grained stress
-    (:func:`.analysis.cylinder_torque`, block error), the walls' load against the free grains' weight, and the
-    torques' change across the window."""
+    and cylinder) and on the moving ones and their sum (block errors of each series), the torque through the
+    cylinder r = R_s of the coarse-grained stress (:func:`.analysis.slit_torque`, kernel
+    ``analysis.torque_width``), the walls' load against the free grains' weight, and the still torque's
+    change across the window."""
     from ...analysis.steady import block_mean
-    from ...cg import block_error
 
     torque, cyl = np.asarray(series["torque"]), np.asarray(series["cylinder_torque"])
     still = torque[:, sc.STILL_BOTTOM] + torque[:, sc.INNER_WALL] + cyl[:, 0]
     moving = torque[:, sc.MOVING_BOTTOM] + torque[:, sc.OUTER_WALL] + cyl[:, 1]
     load = (np.sum(series["load"], axis=1) + series["plane_load"] + np.sum(series["cylinder_load"], axis=1))
+    blocks = cfg["coarse_grain"]["blocks"]
     out = {}
-    for name, values in (("torque_still", still), ("torque_moving", moving), ("load", load / stats["weight"])):
-        out[name], out[f"{name}_err"] = block_mean(values, 5)
+    for name, values in (("torque_still", still), ("torque_moving", moving), ("torque_sum", still + moving),
+                         ("load", load / stats["weight"])):
+        out[name], out[f"{name}_err"] = block_mean(values, blocks)
     out["torque_still_drift"], out["torque_still_drift_err"] = an.drift(series["t"], still, np.full(still.size, np.nan))
-    (value,), (err,) = block_error(fields, lambda f: np.array([an.cylinder_torque(f, scene.slit_radius,
-                                                                                 scene.wedge_angle)]))
-    out["torque_cg"], out["torque_cg_err"] = float(value), float(err)
+    out["torque_cg"], out["torque_cg_err"] = an.slit_torque(snapshots, scene, cfg["analysis"]["torque_width"], blocks)
     return out
 
 
@@ -192,7 +192,7 @@ def steady_row(scene, meta, fields, snapshots, series, t_from, cfg):
         row[name] = report.values["alpha"] if report else np.nan
         row[f"{name}_err"] = report.stderr["alpha"] if report else np.nan
         row[f"{name}_reliable"] = bool(report and report.reliable)
-    row.update(balance_summary(scene, fields, _window_series(series, t_from), stats))
+    row.update(balance_summary(scene, snapshots, _window_series(series, t_from), stats, cfg))
     row.update(particle_steps=stats["particle_steps"], max_overlap=stats["max_overlap"])
     return row
 
