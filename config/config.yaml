@@ -137,3 +137,50 @@ rheometer:                # homogeneous simple shear at fixed p of the other sce
       N800: {grains: 800}
       gain0.2: {gain: 0.2}
       every80: {every: 80}
+
+polygon_shear:            # scene S2b: S2's cell and protocol with frictionless regular pentagons (seed 004; docs/s2b.md)
+  enabled: true           # build its figures and tables in `rule all`
+  threads: 1              # one thread per run
+  grains:
+    shape: pentagon       # regular pentagons, rotating (the per-vertex contact law)
+    diameter: 1.0e-3      # mean circumscribed diameter d (m); D in [D_min, 2 D_min], equal area per class
+    size_ratio: 2.0       # D_max/D_min
+    density: 2210.0       # rho (kg/m^3)
+  contact:
+    kappa: 1.0e+4         # k_n/sigma_yy, as S2 (no kappa probe for pentagons yet: docs/s2b.md)
+    restitution: 0.05     # as S2
+  integration:
+    n_c: 25               # dt = t_c/25 of the lightest pair at half its mass (engine: polygons)
+    skin: 0.2             # Verlet skin (d)
+    max_overlap: 0.1      # stability guard (fraction of d)
+  coarse_grain:
+    kernel: gaussian
+    width: 0.5
+    spacing: 0.5
+    steady_from: 0.4
+    blocks: 5
+  width: 16               # L/d (S2: 20; pentagons cost ~4x disks per unit time and cell, docs/s2b.md)
+  height: 16              # H/d (413 grains, 281 free)
+  wall_thickness: 3       # glued layers of pentagons 3 d thick, as in the paper
+  pressure: 50.0          # sigma_yy (Pa)
+  compression:
+    start: 0.4
+    strain: 4.0e-3
+    fine: 0.5
+    relax: 10
+    cycles: 20
+    stop: 2.0
+    max_stages: 3000
+  rcp:
+    samples: 2            # independent samples
+    grains: 400           # ~ the cell's grains
+    relax_cycles: [10, 30]   # two protocols (S2: 10 and 100 t_c; 100 does not fit the budget)
+  inertial_numbers: [0.2, 0.1, 0.05, 0.02, 0.01, 0.005]   # nominal I (S2: nine from 0.25 to 1e-3)
+  strain: 2.0             # shear strain per run (S2: 4)
+  min_time: 100           # and at least 100 tau (S2: 400)
+  samples: 200            # series samples per run
+  snapshots: 30           # snapshots with contacts per run
+  continued:              # the quasistatic end, from the sheared end state of the run above
+    inertial_numbers: [2.0e-3, 1.0e-3]
+    strain: 0.5           # strain per continued run
+    kappas: []            # no rigid-limit repeat (left: docs/s2b.md)

@@ -119,3 +119,46 @@ rheometer:                # seed 000's element test over the paper's grid (clust
       N8000: {grains: 8000}
       gain0.2: {gain: 0.2}
       every80: {every: 80}
+
+polygon_shear:            # scene S2b as published (seed 004, pentagons): 15 000 grains, I from 0.25 down to 1e-5
+  enabled: true
+  threads: 2
+  grains:
+    shape: pentagon
+    diameter: 1.0e-3      # mean circumscribed diameter d (m); D in [D_min, 2 D_min]
+    size_ratio: 2.0
+    density: 2210.0
+  contact:
+    kappa: 1.0e+4         # rigid limit (the paper: rigid contact dynamics)
+    restitution: 0.05     # the paper's e = 0
+  integration:
+    n_c: 25
+    skin: 0.2
+    max_overlap: 0.1
+  coarse_grain:
+    kernel: gaussian
+    width: 0.5
+    spacing: 0.5
+    steady_from: 0.4
+    blocks: 10
+  width: 200              # L = 200 d
+  height: 90              # H/d: ~15 000 pentagons (area 0.76 of their circumscribed disks) in 200 d x (H + 3 d)
+  wall_thickness: 3
+  pressure: 50.0
+  compression:
+    start: 0.4
+    strain: 4.0e-3
+    fine: 0.5
+    relax: 10
+    cycles: 20
+    stop: 2.0
+    max_stages: 20000
+  rcp:
+    samples: 4
+    grains: 15000
+    relax_cycles: [10, 100]
+  inertial_numbers: [0.25, 0.2, 0.1, 0.05, 0.02, 0.01, 3.0e-3, 1.0e-3, 3.0e-4, 1.0e-4, 4.7e-5, 1.0e-5]
+  strain: 4.0             # strain 4 at small I ...
+  min_time: 200           # ... to 50 at I = 0.25
+  samples: 2000
+  snapshots: 100

@@ -46,6 +46,69 @@ $defs:
       spacing: {type: number, exclusiveMinimum: 0, default: 0.5, description: "profile grid spacing in units of d"}
       steady_from: {type: number, minimum: 0, exclusiveMaximum: 1, default: 0.5, description: "steady window starts at this fraction of the run"}
       blocks: {type: integer, minimum: 2, default: 5, description: "blocks for block-average standard errors"}
+  seed004_contact:
+    type: object
+    additionalProperties: false
+    description: Frictionless linear spring-dashpot in its rigid limit.
+    default: {}
+    properties:
+      kappa: {type: number, minimum: 10, default: 1.0e+4, description: "k_n/sigma_yy (rigid limit: results independent of it)"}
+      restitution: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05, description: "restitution e of a binary collision (the paper's e = 0 realised by a dashpot at 0.69 of critical)"}
+  seed004_compression:
+    type: object
+    additionalProperties: false
+    description: Isotropic frictionless compression of doubly periodic samples (the RCP measurement).
+    default: {}
+    properties:
+      start: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.4, description: "solid fraction of the random start"}
+      strain: {type: number, exclusiveMinimum: 0, default: 4.0e-3, description: "largest linear strain per stage"}
+      fine: {type: number, exclusiveMinimum: 0, default: 0.5, description: "smallest strain per stage, times kappa"}
+      relax: {type: number, exclusiveMinimum: 0, default: 10, description: "length of each relaxation cycle (collision times t_c)"}
+      cycles: {type: integer, minimum: 1, default: 20, description: "most relaxation cycles per stage"}
+      stop: {type: number, exclusiveMinimum: 1, default: 2.0, description: "stop at this pressure (units of sigma_yy)"}
+      max_stages: {type: integer, minimum: 1, default: 3000, description: "most stages before giving up (error)"}
+  seed004_rcp:
+    type: object
+    additionalProperties: false
+    description: Random close packing samples.
+    default: {}
+    properties:
+      samples: {type: integer, minimum: 1, default: 3, description: "independent samples"}
+      relax_cycles:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+        default: [10, 100]
+        description: "relaxation cycle lengths (t_c) of the compression, one protocol each (the same samples); the RCP is protocol-dependent and their spread is part of its uncertainty"
+      grains: {type: integer, minimum: 16, default: 400, description: "grains per sample"}
+  seed004_continued:
+    type: object
+    additionalProperties: false
+    description: "Runs below the sweep's lowest I that start from the sheared end state of the next higher I (shorter start-up, so the quasistatic limit is reachable)."
+    default: {}
+    properties:
+      inertial_numbers:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+        default: []
+        description: "nominal I, each below the sweep's lowest, in decreasing order; each continues the run above it"
+      strain: {type: number, exclusiveMinimum: 0, default: 1.0, description: "shear strain of each continued run"}
+      kappas:
+        type: array
+        items: {type: number, minimum: 10}
+        default: []
+        description: "stiffer kappa values at which the lowest continued run is repeated from its start (the rigid-limit check of z*, mu, nu at the quasistatic end)"
+  seed004_probe:
+    type: object
+    additionalProperties: false
+    description: "Stability study at one I: runs varying one of kappa, n_c, e from the defaults."
+    default: {}
+    properties:
+      inertial_number: {type: number, exclusiveMinimum: 0, default: 0.02, description: "nominal I of every probe"}
+      strain: {type: number, exclusiveMinimum: 0, default: 2.0, description: "strain of each probe"}
+      kappas: {type: array, items: {type: number, minimum: 10}, default: [1.0e+2, 1.0e+3, 1.0e+4, 1.0e+5], description: "kappa values"}
+      n_cs: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [2, 3, 5, 10, 50], description: "dt = t_c/n_c values (n_c <= 2 is refused by the engine)"}
+      restitutions: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, default: [0.01, 0.2], description: "restitution values"}
 properties:
   seed:
     type: integer
@@ -122,47 +185,15 @@ properties:
           diameter: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "mean diameter d (m); D_min = d (r-1)/(r ln r)"}
           size_ratio: {type: number, exclusiveMinimum: 1, default: 2.0, description: "r = D_max/D_min"}
           density: {type: number, exclusiveMinimum: 0, default: 2210.0, description: "material density rho (kg/m^3; mass per unit thickness rho*pi*r^2)"}
-      contact:
-        type: object
-        additionalProperties: false
-        description: Frictionless linear spring-dashpot in its rigid limit.
-        default: {}
-        properties:
-          kappa: {type: number, minimum: 10, default: 1.0e+4, description: "k_n/sigma_yy (rigid limit: results independent of it)"}
-          restitution: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05, description: "restitution e of a binary collision (the paper's e = 0 realised by a dashpot at 0.69 of critical)"}
+      contact: {$ref: "#/$defs/seed004_contact"}
       integration: {$ref: "#/$defs/integration"}
       coarse_grain: {$ref: "#/$defs/coarse_grain"}
       width: {type: number, minimum: 4, default: 20, description: "cell width L/d (periodic in x)"}
       height: {type: number, minimum: 8, default: 20, description: "target H/d between the walls' mean heights"}
       wall_thickness: {type: number, exclusiveMinimum: 0, default: 3, description: "thickness of each glued wall layer (d)"}
       pressure: {type: number, exclusiveMinimum: 0, default: 50.0, description: "sigma_yy held by the top wall's servo (Pa, per unit thickness)"}
-      compression:
-        type: object
-        additionalProperties: false
-        description: Isotropic frictionless compression of doubly periodic samples (the RCP measurement).
-        default: {}
-        properties:
-          start: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.4, description: "solid fraction of the random start"}
-          strain: {type: number, exclusiveMinimum: 0, default: 4.0e-3, description: "largest linear strain per stage"}
-          fine: {type: number, exclusiveMinimum: 0, default: 0.5, description: "smallest strain per stage, times kappa"}
-          relax: {type: number, exclusiveMinimum: 0, default: 10, description: "length of each relaxation cycle (collision times t_c)"}
-          cycles: {type: integer, minimum: 1, default: 20, description: "most relaxation cycles per stage"}
-          stop: {type: number, exclusiveMinimum: 1, default: 2.0, description: "stop at this pressure (units of sigma_yy)"}
-          max_stages: {type: integer, minimum: 1, default: 3000, description: "most stages before giving up (error)"}
-      rcp:
-        type: object
-        additionalProperties: false
-        description: Random close packing samples.
-        default: {}
-        properties:
-          samples: {type: integer, minimum: 1, default: 3, description: "independent samples"}
-          relax_cycles:
-            type: array
-            minItems: 1
-            items: {type: number, exclusiveMinimum: 0}
-            default: [10, 100]
-            description: "relaxation cycle lengths (t_c) of the compression, one protocol each (the same samples); the RCP is protocol-dependent and their spread is part of its uncertainty"
-          grains: {type: integer, minimum: 16, default: 400, description: "grains per sample"}
+      compression: {$ref: "#/$defs/seed004_compression"}
+      rcp: {$ref: "#/$defs/seed004_rcp"}
       inertial_numbers:
         type: array
         minItems: 1
@@ -173,34 +204,8 @@ properties:
       min_time: {type: number, minimum: 0, default: 100, description: "least simulated time of each run (tau = d sqrt(rho/sigma_yy))"}
       samples: {type: integer, minimum: 10, default: 400, description: "cheap series samples per run"}
       snapshots: {type: integer, minimum: 2, default: 40, description: "snapshots with contacts per run"}
-      continued:
-        type: object
-        additionalProperties: false
-        description: "Runs below the sweep's lowest I that start from the sheared end state of the next higher I (shorter start-up, so the quasistatic limit is reachable)."
-        default: {}
-        properties:
-          inertial_numbers:
-            type: array
-            items: {type: number, exclusiveMinimum: 0, maximum: 1}
-            default: []
-            description: "nominal I, each below the sweep's lowest, in decreasing order; each continues the run above it"
-          strain: {type: number, exclusiveMinimum: 0, default: 1.0, description: "shear strain of each continued run"}
-          kappas:
-            type: array
-            items: {type: number, minimum: 10}
-            default: []
-            description: "stiffer kappa values at which the lowest continued run is repeated from its start (the rigid-limit check of z*, mu, nu at the quasistatic end)"
-      probe:
-        type: object
-        additionalProperties: false
-        description: "Stability study at one I: runs varying one of kappa, n_c, e from the defaults."
-        default: {}
-        properties:
-          inertial_number: {type: number, exclusiveMinimum: 0, default: 0.02, description: "nominal I of every probe"}
-          strain: {type: number, exclusiveMinimum: 0, default: 2.0, description: "strain of each probe"}
-          kappas: {type: array, items: {type: number, minimum: 10}, default: [1.0e+2, 1.0e+3, 1.0e+4, 1.0e+5], description: "kappa values"}
-          n_cs: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [2, 3, 5, 10, 50], description: "dt = t_c/n_c values (n_c <= 2 is refused by the engine)"}
-          restitutions: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, default: [0.01, 0.2], description: "restitution values"}
+      continued: {$ref: "#/$defs/seed004_continued"}
+      probe: {$ref: "#/$defs/seed004_probe"}
   rheometer:
     type: object
     additionalProperties: false
@@ -286,3 +291,42 @@ properties:
                 gain: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
                 every: {type: integer, minimum: 1}
                 grains: {type: integer, minimum: 16}
+  polygon_shear:
+    type: object
+    additionalProperties: false
+    description: "Scene S2b, inertial plane shear of frictionless regular pentagons between glued-grain walls (seed 004): S2's cell and protocol (docs/s2b.md)."
+    default: {}
+    properties:
+      enabled: {type: boolean, default: true, description: "build this scene's figures and tables in rule all"}
+      threads: {type: integer, minimum: 1, default: 1, description: "threads per S2b simulation rule"}
+      grains:
+        type: object
+        additionalProperties: false
+        description: "Grain population: regular polygons of circumscribed diameters with equal area in every class on [D_min, r D_min]."
+        default: {}
+        properties:
+          shape: {enum: [pentagon, disk], default: pentagon, description: "grain shape: regular pentagons (rotating; the per-vertex law) or disks (S2's)"}
+          diameter: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "mean circumscribed diameter d (m); D_min = d (r-1)/(r ln r)"}
+          size_ratio: {type: number, exclusiveMinimum: 1, default: 2.0, description: "r = D_max/D_min (circumscribed diameters)"}
+          density: {type: number, exclusiveMinimum: 0, default: 2210.0, description: "material density rho (kg/m^3; mass per unit thickness rho * polygon area)"}
+      contact: {$ref: "#/$defs/seed004_contact"}
+      integration: {$ref: "#/$defs/integration"}
+      coarse_grain: {$ref: "#/$defs/coarse_grain"}
+      width: {type: number, minimum: 4, default: 16, description: "cell width L/d (periodic in x)"}
+      height: {type: number, minimum: 8, default: 16, description: "target H/d between the walls' mean heights"}
+      wall_thickness: {type: number, exclusiveMinimum: 0, default: 3, description: "thickness of each glued wall layer (d)"}
+      pressure: {type: number, exclusiveMinimum: 0, default: 50.0, description: "sigma_yy held by the top wall's servo (Pa, per unit thickness)"}
+      compression: {$ref: "#/$defs/seed004_compression"}
+      rcp: {$ref: "#/$defs/seed004_rcp"}
+      inertial_numbers:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+        default: [0.2, 0.1, 0.03, 0.01]
+        description: "nominal I = (v_x/H) d sqrt(rho/sigma_yy), one shear run each"
+      strain: {type: number, exclusiveMinimum: 0, default: 2.0, description: "shear strain of each run"}
+      min_time: {type: number, minimum: 0, default: 100, description: "least simulated time of each run (tau = d sqrt(rho/sigma_yy))"}
+      samples: {type: integer, minimum: 10, default: 200, description: "cheap series samples per run"}
+      snapshots: {type: integer, minimum: 2, default: 30, description: "snapshots with contacts per run"}
+      continued: {$ref: "#/$defs/seed004_continued"}
+      probe: {$ref: "#/$defs/seed004_probe"}

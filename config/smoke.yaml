@@ -110,3 +110,50 @@ rheometer:                # homogeneous shear at fixed p of the other scenes' gr
     inertial: 0.3
     variants:
       N128: {grains: 128}
+
+polygon_shear:            # scene S2b (pentagons) at a toy size
+  enabled: true
+  threads: 1
+  grains:
+    shape: pentagon
+    diameter: 1.0e-3
+    size_ratio: 2.0
+    density: 2210.0
+  contact:
+    kappa: 1.0e+3         # softer, fewer steps
+    restitution: 0.05
+  integration:
+    n_c: 25
+    skin: 0.2
+    max_overlap: 0.1
+  coarse_grain:
+    kernel: gaussian
+    width: 0.5
+    spacing: 0.5
+    steady_from: 0.4
+    blocks: 2
+  width: 8
+  height: 10
+  wall_thickness: 3
+  pressure: 50.0
+  compression:
+    start: 0.4
+    strain: 1.0e-2
+    fine: 0.5
+    relax: 5
+    cycles: 20
+    stop: 2.0
+    max_stages: 3000
+  rcp:
+    samples: 2
+    grains: 40
+    relax_cycles: [5]
+  inertial_numbers: [0.2, 0.05]
+  strain: 0.5
+  min_time: 5
+  samples: 40
+  snapshots: 6
+  continued:
+    inertial_numbers: [0.02]
+    strain: 0.25
+    kappas: []

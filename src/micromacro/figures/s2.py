@@ -229,10 +229,10 @@ def fig07_connectivity(table, out):
     save(fig, out)
 
 
-def fig09_polar(polar, out):
+def fig09_polar(polar, out, title="S2 contact and force anisotropy (seed 004 fig. 9, eq. 12)"):
     """Polar diagrams of P(θ) and f_n(θ)/⟨f_n⟩ at the smallest and largest I with their eq. 12 fits (fig. 9),
     from the polar record (contacts pooled over each run's steady window, the fits done by the
-    ``inertial_shear_polar`` stage)."""
+    ``inertial_shear_polar`` stage, or S2b's ``polygon_shear_polar``)."""
     records = read_json(polar)["runs"]
     fig, axes = new_figure(1, 2, width=3.0, height=3.0, subplot_kw={"projection": "polar"})
     theta_fine = np.linspace(0, 2 * np.pi, 361)
@@ -254,7 +254,7 @@ def fig09_polar(polar, out):
     for ax in axes[0]:
         ax.legend(fontsize=5, loc="lower left", bbox_to_anchor=(-0.15, -0.3))
         ax.tick_params(labelsize=6)
-    _title(fig, "S2 contact and force anisotropy (seed 004 fig. 9, eq. 12)")
+    _title(fig, title)
     save(fig, out)
 
 

@@ -10,6 +10,7 @@ and :func:`cell_simulation` turns any state of the cell into a :class:`micromacr
 import numpy as np
 
 from ..dem import Box, Particles, RigidWall, Simulation
+from ..dem.shapes import polygon_area
 from ..io.snapshot import Snapshot
 from .placement import random_placement
 
@@ -59,7 +60,7 @@ def loose_cell(rng, diameters, width, bottom, top, rotation=True, solid_fraction
                     box_hi=np.array([width, 2 * y_top]), periodic=np.array([True, False]))
 
 
-def glue_bands(x, radius, length, thickness, density, rotation=False):
+def glue_bands(x, radius, length, thickness, density, rotation=False, sides=0, theta=None):
     """A cell whose walls are the bottom and top layers of a dense doubly periodic packing (seed 004 §2.2).
 
     The grains with centres in the lowest ``thickness`` of the box [0, L_x) × [0, L_y) are glued
@@ -80,6 +81,10 @@ def glue_bands(x, radius, length, thickness, density, rotation=False):
         ρ (kg/m³), for the 2D masses ρπr².
     rotation : bool
         Rotational degree of freedom (``omega`` [n, 1]) or none.
+    sides, theta : int, ndarray [n], optional
+        Regular ``sides``-gons of circumradius ``radius`` at angles ``theta`` (rad) instead of disks: they
+        rotate, their masses are ρ × polygon area, and the snapshot's ``extra`` carries ``sides`` and
+        ``theta`` (as the engine's snapshots do), which :func:`cell_simulation` reads back.
 
     Returns
     -------
@@ -90,10 +95,16 @@ def glue_bands(x, radius, length, thickness, density, rotation=False):
     group = np.full(n, -1, np.int32)
     group[x[:, 1] < thickness] = BOTTOM
     group[x[:, 1] >= length[1] - thickness] = TOP
+    radius = np.asarray(radius, dtype=float)
+    if sides:
+        mass, rotation = density * polygon_area(radius, sides), True
+        extra = {"sides": int(sides), "theta": np.asarray(theta, dtype=float).copy()}
+    else:
+        mass, extra = density * np.pi * radius ** 2, {}
     return Snapshot(t=0.0, x=np.array(x, dtype=float), v=np.zeros((n, 2)), omega=np.zeros((n, 1 if rotation else 0)),
-                    radius=np.asarray(radius, dtype=float), mass=density * np.pi * np.asarray(radius) ** 2, group=group,
+                    radius=radius, mass=mass, group=group,
                     contacts=None, box_lo=np.array([0.0, -np.max(radius)]), box_hi=np.array([length[0], 1.5 * length[1]]),
-                    periodic=np.array([True, False]))
+                    periodic=np.array([True, False]), extra=extra)
 
 
 def cell_simulation(state, density, model, top_velocity, load=None, damping=0.0, **options):
@@ -102,7 +113,8 @@ def cell_simulation(state, density, model, top_velocity, load=None, damping=0.0,
     Parameters
     ----------
     state : Snapshot
-        Positions, velocities, spins (their shape sets rotation on/off), radii, groups, box.
+        Positions, velocities, spins (their shape sets rotation on/off), radii, groups, box; regular
+        polygons where ``state.extra`` has ``sides`` (and their angles ``theta``).
     density : float
         ρ (kg/m³; 2D mass per unit thickness ρπr²).
     model : micromacro.dem.ContactModel
@@ -116,8 +128,10 @@ def cell_simulation(state, density, model, top_velocity, load=None, damping=0.0,
     **options
         ``n_c``, ``skin``, ``max_overlap`` of :class:`micromacro.dem.Simulation`.
     """
+    sides = int(state.extra.get("sides", 0))
+    polygon = dict(sides=sides, theta=state.extra["theta"]) if sides else {}
     particles = Particles.create(state.x, state.radius, density, rotation=state.omega.shape[1] > 0,
-                                 group=state.group, v=state.v, omega=state.omega)
+                                 group=state.group, v=state.v, omega=state.omega, **polygon)
     box = Box(state.box_lo, state.box_hi, periodic=(True, False))
     servo = {} if load is None else dict(servo_axis=1, servo_force=-load, servo_damping=damping)
     walls = (RigidWall(group=BOTTOM, velocity=(0.0, 0.0)), RigidWall(group=TOP, velocity=tuple(top_velocity), **servo))

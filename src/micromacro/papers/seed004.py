@@ -1,8 +1,9 @@
-"""Seed 004 (inertial shear of frictionless disks, REFERENCE §S2): its numbers for disks and the comparison
-with them.
+"""Seed 004 (inertial shear of frictionless disks and pentagons, REFERENCE §S2): its numbers for disks (S2)
+and for pentagons (S2b) and the comparisons with them.
 
 Every number of the paper that the pipeline compares with or draws lives here; the rows of
-``results/tables/s2_vs_paper.csv`` are decided by :func:`micromacro.analysis.verdict`.
+``results/tables/s2_vs_paper.csv`` and ``s2b_vs_paper.csv`` are decided by
+:func:`micromacro.analysis.verdict`.
 """
 import numpy as np
 
@@ -27,13 +28,31 @@ TABLE1 = [{"I": 6.2e-6, "phi": 5.7, "phi_star": 5.7, "delta": 0.02, "theta_1_eq7
           {"I": 0.19, "phi": 17.1, "phi_star": 17.7, "delta": 0.095, "theta_1_eq7": 143.3, "theta_1_mc": 143.9}]
 
 
+#: Pentagons (S2b): eq. 10 and eq. 11 as fitted by the paper (μ₀ ± 0.002 from eq. 9; ν₀ ± 0.003; §3).
+PENTAGON_MU = {"mu0": 0.180, "a": 0.39, "alpha": 0.52}
+PENTAGON_NU = {"nu0": 0.854, "b": 0.19, "beta": 0.65}
+#: The pentagons' random close packing (value, error): ν₀, which the paper finds equal to it (§3.2).
+PENTAGON_RCP = (0.854, 0.003)
+#: z₁*, z₂* (simple, double contacts per non-rattler) at the paper's lowest I, and the isostatic z₁* + 2 z₂* (§4.1).
+PENTAGON_Z = {"I": 4.7e-5, "z1_star": 2.97, "z2_star": 1.50, "isostatic": 6.0}
+#: θ_c (deg) at small and large I (fig. 11, REFERENCE §S2).
+PENTAGON_THETA_C = {"small": (4.7e-5, 136.0), "large": (0.21, 146.0)}
+#: Side–side contacts: k_ss at I = 10⁻² (fig. 12); quasistatic X_c (eq. 17), L_ss/N_ss and z₂/X_c (§4.3).
+PENTAGON_SS = {"k_ss_at": (1e-2, 0.1), "X_c": 0.77, "loops_per_ss": 0.005, "z2_over_Xc": 1.81}
+#: Table 1 for pentagons (I; φ, φ*, θ₁ by eq. 7 and Mohr–Coulomb's θ₁ in degrees; Δ).
+PENTAGON_TABLE1 = [
+    {"I": 4.7e-5, "phi": 10.2, "phi_star": 10.5, "delta": 0.025, "theta_1_eq7": 138.9, "theta_1_mc": 140.1},
+    {"I": 0.21, "phi": 19.7, "phi_star": 20.1, "delta": 0.20, "theta_1_eq7": 149.5, "theta_1_mc": 144.9}]
+
+
 def nearest_row(table, inertial_number):
     """The row of a steady table whose measured I is nearest ``inertial_number`` in log I."""
     return table.iloc[int(np.argmin(np.abs(np.log(table["I"].to_numpy() / inertial_number))))]
 
 
-def table1(table):
-    """Seed 004 table 1 at the measured I nearest each of the paper's two (:func:`nearest_row`), beside the paper's.
+def table1(table, paper_rows=TABLE1):
+    """Seed 004 table 1 (``paper_rows``: the disks' or the pentagons') at the measured I nearest each of the
+    paper's two (:func:`nearest_row`), beside the paper's.
 
     Angles in degrees: φ = atan μ (eq. 3), φ* = asin(q/p) (eq. 4), θ₁ measured
     (major principal direction of the bulk stress), by eq. 7 and by
@@ -42,7 +61,7 @@ def table1(table):
     import pandas as pd
 
     rows = []
-    for paper in TABLE1:
+    for paper in paper_rows:
         r = nearest_row(table, paper["I"])
         rows.append({"source": "measured", "I": r["I"], "phi": np.degrees(np.arctan(r["mu"])),
                      "phi_err": np.degrees(r["mu_err"] / (1 + r["mu"] ** 2)),
@@ -171,3 +190,103 @@ def s2_table1_angles(table):
     import pandas as pd
 
     return table1(pd.read_csv(table))
+
+
+def s2b_table1_angles(table):
+    """``s2b_table1_angles.csv``: :func:`table1` of S2b's steady table against the pentagons' table 1."""
+    import pandas as pd
+
+    return table1(pd.read_csv(table), PENTAGON_TABLE1)
+
+
+def compare_pentagons(table, fits, rcp, disks=None, disk_fits=None):
+    """Rows of ``s2b_vs_paper.csv`` for the numbers seed 004 reports for pentagons (verdicts as
+    :func:`compare_with_paper`).
+
+    Bounds, fixed before the data: S2's for the laws (μ₀ ± 0.01, α ± 0.1, a ± 0.15, ν₀ ± 0.005, b ± 0.05,
+    β ± 0.15), Δ ± 0.03, φ ± 1.5°, θ₁ ± 3°, θ_c ± 5°, eq. 15 within 15 %; z₁* ± 0.2, z₂* ± 0.1 and
+    z₁* + 2 z₂* ± 0.2 (S2's z* ± 0.1 per constraint); k_ss ± 0.03; X_c ± 0.1; L_ss/N_ss ± 0.005;
+    z₂/X_c ± 0.15; μ_sv/μ ± 0.15 (the paper: μ_sv ≈ 0 below I = 10⁻³); eq. 18 on every snapshot exactly.
+    Quantities given at one I are compared at the measured I nearest it in log I (named in the quantity);
+    the quasistatic ones at the lowest I reached, which the quantity names. ``disks``, ``disk_fits``: S2's
+    steady table and fit reports, for the comparisons of pentagons with disks (μ₀ larger by 0.08 ± 0.02;
+    μ and ν nearly equal at I ≈ 0.2: ± 0.03 and ± 0.01).
+    """
+    t = table.sort_values("I")
+    low, high = t.iloc[0], nearest_row(t, PENTAGON_TABLE1[1]["I"])
+    mid = nearest_row(t, PENTAGON_SS["k_ss_at"][0])
+    rcp_e = rcp["nu_p_err"] if rcp["nu_p_err"] is not None else np.nan
+    nu0, nu0_e = _fit_value(fits["nu"], "nu0")
+    at_low = f"at the lowest I = {low['I']:.3g} (paper: quasistatic)"
+
+    def fitted(label, law, name, paper, bound):
+        value, err = _fit_value(fits[law], name)
+        return comparison_row(label + unreliable_note(fits[law]), paper, value, err, bound,
+                              unreliable=not fits[law]["reliable"])
+
+    def measured(label, paper, row, name, bound, scale=1.0):
+        return comparison_row(label, paper, scale * row[name], scale * row[name + "_err"], bound)
+
+    harmonic = np.abs(t["mu"] - t["mu_harmonic"]) / t["mu"]
+    worst = harmonic.idxmax()
+    z12_err = np.hypot(low["z1_star_err"], 2 * low["z2_star_err"])
+    rows = [
+        fitted("mu0 (eq. 10 fit)", "mu", "mu0", PENTAGON_MU["mu0"], 0.01),
+        fitted("alpha (eq. 10 fit)", "mu", "alpha", PENTAGON_MU["alpha"], 0.1),
+        fitted("a (eq. 10 fit)", "mu", "a", PENTAGON_MU["a"], 0.15),
+        fitted("nu0 (eq. 11 fit)", "nu", "nu0", PENTAGON_NU["nu0"], 0.005),
+        fitted("b (eq. 11 fit)", "nu", "b", PENTAGON_NU["b"], 0.05),
+        fitted("beta (eq. 11 fit)", "nu", "beta", PENTAGON_NU["beta"], 0.15),
+        comparison_row("nu_RCP of pentagons (isotropic frictionless compression at sigma_yy)", PENTAGON_RCP[0],
+                       rcp["nu_p"], rcp_e, 0.005),
+        comparison_row("nu0 - nu_RCP (no dilatancy)", 0.0, nu0 - rcp["nu_p"], np.hypot(nu0_e, rcp_e), 0.005),
+        measured(f"z1* {at_low}", PENTAGON_Z["z1_star"], low, "z1_star", 0.2),
+        measured(f"z2* {at_low}", PENTAGON_Z["z2_star"], low, "z2_star", 0.1),
+        comparison_row(f"z1* + 2 z2* {at_low}, isostatic", PENTAGON_Z["isostatic"], low["z12"], z12_err, 0.2),
+        measured(f"Delta at I = {high['I']:.3g} (paper: I = 0.21)", PENTAGON_TABLE1[1]["delta"], high, "delta", 0.03),
+        comparison_row(f"phi = atan mu at I = {high['I']:.3g} (deg; paper: I = 0.21)", PENTAGON_TABLE1[1]["phi"],
+                       np.degrees(np.arctan(high["mu"])), np.degrees(high["mu_err"] / (1 + high["mu"] ** 2)), 1.5),
+        measured(f"theta_1 at I = {high['I']:.3g} (deg; paper: eq. 7 at I = 0.21)", PENTAGON_TABLE1[1]["theta_1_eq7"],
+                 high, "theta_1", 3.0, np.degrees(1.0)),
+        measured(f"theta_c at I = {high['I']:.3g} (deg; paper: large I)", PENTAGON_THETA_C["large"][1], high, "theta_c",
+                 5.0, np.degrees(1.0)),
+        measured(f"theta_c {at_low} (deg; paper: small I)", PENTAGON_THETA_C["small"][1], low, "theta_c", 5.0,
+                 np.degrees(1.0)),
+        comparison_row(f"|mu - mu_harmonic|/mu, worst I = {t.loc[worst, 'I']:.3g} (eq. 15 holds)", 0.0,
+                       harmonic[worst], np.hypot(t.loc[worst, "mu_err"], t.loc[worst, "mu_harmonic_err"])
+                       / t.loc[worst, "mu"], 0.15),
+        measured(f"k_ss at I = {mid['I']:.3g} (paper: 0.1 at I = 0.01)", PENTAGON_SS["k_ss_at"][1], mid, "k_ss", 0.03),
+        comparison_row(f"mu_sv/mu {at_low} (paper: mu_sv ~ 0 below I = 1e-3)", 0.0, low["mu_sv"] / low["mu"],
+                       low["mu_sv_err"] / low["mu"], 0.15),
+        measured(f"X_c {at_low} (eq. 17)", PENTAGON_SS["X_c"], low, "X_c", 0.1),
+        measured(f"L_ss/N_ss {at_low} (eq. 19)", PENTAGON_SS["loops_per_ss"], low, "loops_per_ss", 0.005),
+        measured(f"z2/X_c {at_low} (side-side contacts per clustered grain)", PENTAGON_SS["z2_over_Xc"], low,
+                 "z2_over_Xc", 0.15),
+        comparison_row("runs where N_ss + L_ss = N_b + N_c failed on a snapshot (eq. 18)", 0.0,
+                       float(np.sum(~t["identity_ok"].astype(bool))), 0.0, 0.5),
+    ]
+    if disks is not None:
+        d = disks.sort_values("I")
+        mu0_d, mu0_d_e = _fit_value(disk_fits["mu"], "mu0")
+        mu0_p, mu0_p_e = _fit_value(fits["mu"], "mu0")
+        dh = nearest_row(d, high["I"])
+        rows += [
+            comparison_row("mu0(pentagons) - mu0(disks) (eq. 10 fits)", PENTAGON_MU["mu0"] - MU["mu0"], mu0_p - mu0_d,
+                           np.hypot(mu0_p_e, mu0_d_e), 0.02, unreliable=not (fits["mu"]["reliable"]
+                                                                              and disk_fits["mu"]["reliable"])),
+            comparison_row(f"mu(pentagons, I = {high['I']:.3g}) - mu(disks, I = {dh['I']:.3g}) (paper: nearly equal "
+                           "at I ~ 0.2)", 0.0, high["mu"] - dh["mu"], np.hypot(high["mu_err"], dh["mu_err"]), 0.03),
+            comparison_row(f"nu(pentagons, I = {high['I']:.3g}) - nu(disks, I = {dh['I']:.3g}) (paper: nearly equal "
+                           "for I >= 1e-2)", 0.0, high["nu"] - dh["nu"], np.hypot(high["nu_err"], dh["nu_err"]), 0.01),
+        ]
+    return comparison_table(rows)
+
+
+def s2b_vs_paper(table, fits, rcp, disks=None, disk_fits=None):
+    """``s2b_vs_paper.csv`` from the artifacts: S2b's steady table, its fits and RCP record, and (where S2 is
+    enabled) S2's steady table and fits (:func:`compare_pentagons`)."""
+    import pandas as pd
+
+    return compare_pentagons(pd.read_csv(table), read_json(fits)["fits"], read_json(rcp),
+                             None if disks is None else pd.read_csv(disks),
+                             None if disk_fits is None else read_json(disk_fits)["fits"])

@@ -5,9 +5,10 @@ Adding a scene: its package with its ``SPEC``, a config section with its schema,
 """
 from .inertial_shear import SPEC as INERTIAL_SHEAR
 from .plane_shear import SPEC as PLANE_SHEAR
+from .polygon_shear import SPEC as POLYGON_SHEAR
 from .rheometer import SPEC as RHEOMETER
 
-SCENES = {spec.name: spec for spec in (PLANE_SHEAR, INERTIAL_SHEAR, RHEOMETER)}
+SCENES = {spec.name: spec for spec in (PLANE_SHEAR, INERTIAL_SHEAR, RHEOMETER, POLYGON_SHEAR)}
 PRODUCTS = ("micromacro.pipeline.stages:figure", "micromacro.pipeline.stages:table")
 
 

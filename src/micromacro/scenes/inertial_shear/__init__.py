@@ -53,17 +53,63 @@ def probe_names(section):
     return sorted({f"k{k:g}_n{n:g}_e{e:g}" for k, n, e in settings})
 
 
-def check(section):
-    """The continued runs must chain downwards from the sweep's lowest I; their κ repeats need one."""
-    from ...config import ConfigError
+def checker(name):
+    """The ``check`` of a seed-004 cell whose section is ``name`` (S2's, S2b's): the continued runs must chain
+    downwards from the sweep's lowest I; their κ repeats need one."""
+    def check(section):
+        from ...config import ConfigError
 
-    chain = [min(section["inertial_numbers"])] + list(section["continued"]["inertial_numbers"])
-    if any(b >= a for a, b in zip(chain, chain[1:])):
-        raise ConfigError("inertial_shear.continued.inertial_numbers: each must be below the one before it "
-                          f"and the first below the sweep's lowest I = {chain[0]:g}, got {chain[1:]}")
-    if section["continued"]["kappas"] and len(chain) == 1:
-        raise ConfigError("inertial_shear.continued.kappas: the rigid-limit check repeats the lowest continued run; "
-                          "list at least one in inertial_shear.continued.inertial_numbers")
+        chain = [min(section["inertial_numbers"])] + list(section["continued"]["inertial_numbers"])
+        if any(b >= a for a, b in zip(chain, chain[1:])):
+            raise ConfigError(f"{name}.continued.inertial_numbers: each must be below the one before it "
+                              f"and the first below the sweep's lowest I = {chain[0]:g}, got {chain[1:]}")
+        if section["continued"]["kappas"] and len(chain) == 1:
+            raise ConfigError(f"{name}.continued.kappas: the rigid-limit check repeats the lowest continued run; "
+                              f"list at least one in {name}.continued.inertial_numbers")
+
+    return check
+
+
+check = checker(NAME)
+
+
+def cell_stages(config, name):
+    """The own stages of a seed-004 cell whose section is ``name`` (S2's, S2b's), by kind: ``rcp`` (random close
+    packing), ``probe`` (stability probes), ``rigid`` (rigid-limit repeats), ``polar`` (fig. 9's fits) and
+    ``extrapolation`` (the cost chart's refits); outputs under ``results/<stage>/<name>...``."""
+    from ...config import stage_params
+
+    section = config[name]
+    keys = {stage: stage_params(config, name, stage) for stage in ("rcp", "probe", "rigid", "polar")}
+    threads = section["threads"]
+    all_runs = runs(section)
+    run_path = f"results/runs/{name}/{{}}.h5".format
+    lowest = all_runs[-1]  # the last continued run (or the sweep's last)
+    by_nominal = sorted(all_runs, key=lambda r: r.params["inertial"])
+    return {
+        "rcp": Stage(f"{name}_rcp", f"{_HERE}.stages:rcp", {"rcp": f"results/packings/{name}_rcp.json",
+                                                            "perf": f"results/packings/{name}_rcp.perf.json"},
+                     params={"scene": keys["rcp"], "seed": config["seed"]}, threads=threads, runtime=60),
+        "probe": Stage(f"{name}_probe", f"{_HERE}.stages:probe",
+                       {"probe": f"results/runs/{name}/probes/k{{kappa}}_n{{nc}}_e{{e}}.json",
+                        "perf": f"results/runs/{name}/probes/k{{kappa}}_n{{nc}}_e{{e}}.perf.json"},
+                       {"packing": f"results/packings/{name}.h5"}, {"scene": keys["probe"]}, threads=threads,
+                       runtime=120),
+        "rigid": Stage(f"{name}_rigid", f"{_HERE}.stages:rigid",
+                       {"probe": f"results/runs/{name}/rigid/k{{kappa}}.json",
+                        "perf": f"results/runs/{name}/rigid/k{{kappa}}.perf.json"},
+                       {"start": run_path(lowest.start) if lowest.start else f"results/packings/{name}.h5",
+                        "reference": run_path(lowest.name)},
+                       {"scene": keys["rigid"], "inertial": lowest.params["inertial"], "strain": lowest.params["strain"]},
+                       threads=threads, mem_mb=4000, runtime=240),
+        "polar": Stage(f"{name}_polar", f"{_HERE}.stages:polar", {"polar": f"results/fits/{name}/polar.json"},
+                       {"runs": [run_path(r.name) for r in (by_nominal[0], by_nominal[-1])]},
+                       {"scene": keys["polar"],
+                        "inertial_numbers": [r.params["inertial"] for r in (by_nominal[0], by_nominal[-1])]}),
+        "extrapolation": Stage(f"{name}_extrapolation", f"{_HERE}.stages:extrapolation",
+                               {"extrapolation": f"results/fits/{name}/extrapolation.json"},
+                               {"table": f"results/fits/{name}/steady.csv"}),
+    }
 
 
 def declare(config):
@@ -72,12 +118,9 @@ def declare(config):
     from ...config import stage_params
 
     section = config[NAME]
-    keys = {stage: stage_params(config, NAME, stage) for stage in ("rcp", "probe", "rigid", "polar", "compare")}
-    threads = section["threads"]
+    keys = {"compare": stage_params(config, NAME, "compare")}
     all_runs = runs(section)
     run_path = "results/runs/inertial_shear/{}.h5".format
-    lowest = all_runs[-1]  # the last continued run (or the sweep's last)
-    by_nominal = sorted(all_runs, key=lambda r: r.params["inertial"])
     steady = {"table": "results/fits/inertial_shear/steady.csv", "fits": "results/fits/inertial_shear/fits.json"}
     table_only = {"table": steady["table"]}
     probes = [f"results/runs/inertial_shear/probes/{name}.json" for name in probe_names(section)]
@@ -87,26 +130,7 @@ def declare(config):
         return figure(name, f"micromacro.figures.s2:{draw}", inputs, CATEGORY, params)
 
     return [
-        Stage("inertial_shear_rcp", f"{_HERE}.stages:rcp", {"rcp": "results/packings/inertial_shear_rcp.json",
-                                                            "perf": "results/packings/inertial_shear_rcp.perf.json"},
-              params={"scene": keys["rcp"], "seed": config["seed"]}, threads=threads, runtime=60),
-        Stage("inertial_shear_probe", f"{_HERE}.stages:probe",
-              {"probe": "results/runs/inertial_shear/probes/k{kappa}_n{nc}_e{e}.json",
-               "perf": "results/runs/inertial_shear/probes/k{kappa}_n{nc}_e{e}.perf.json"},
-              {"packing": "results/packings/inertial_shear.h5"}, {"scene": keys["probe"]}, threads=threads,
-              runtime=120),
-        Stage("inertial_shear_rigid", f"{_HERE}.stages:rigid",
-              {"probe": "results/runs/inertial_shear/rigid/k{kappa}.json",
-               "perf": "results/runs/inertial_shear/rigid/k{kappa}.perf.json"},
-              {"start": run_path(lowest.start) if lowest.start else "results/packings/inertial_shear.h5",
-               "reference": run_path(lowest.name)},
-              {"scene": keys["rigid"], "inertial": lowest.params["inertial"], "strain": lowest.params["strain"]},
-              threads=threads, mem_mb=4000, runtime=240),
-        Stage("inertial_shear_polar", f"{_HERE}.stages:polar", {"polar": "results/fits/inertial_shear/polar.json"},
-              {"runs": [run_path(r.name) for r in (by_nominal[0], by_nominal[-1])]},
-              {"scene": keys["polar"], "inertial_numbers": [r.params["inertial"] for r in (by_nominal[0], by_nominal[-1])]}),
-        Stage("inertial_shear_extrapolation", f"{_HERE}.stages:extrapolation",
-              {"extrapolation": "results/fits/inertial_shear/extrapolation.json"}, table_only),
+        *cell_stages(config, NAME).values(),
         fig("s2_fig02_velocity", "fig02_velocity",
             {"fields": [f"results/fields/inertial_shear/{r.name}.h5" for r in all_runs], **table_only}),
         fig("s2_fig03_delta", "fig03_delta", {**table_only, "angles": "results/tables/s2_table1_angles.csv"}),

@@ -1,11 +1,13 @@
-"""Scene S2, its analyses (seed 004 §3–4): the steady rheology and microstructure of a run, and the
-steady summary of a stability probe."""
+"""Scenes S2 and S2b, their analyses (seed 004 §3–4): the steady rheology and microstructure of a run, the
+steady summary of a stability probe, and for polygons (S2b) the contact classes, the partial frictions and
+the clusters of side–side contacts."""
 import numpy as np
 
 from ... import packing
 from ...analysis.bulk import bulk_band, bulk_only
 from ...analysis.polar import pooled_contacts, pooled_histogram
 from ...cg.average import block_stats
+from ...io.snapshot import Snapshot
 
 
 def theta1_eq7(mu, delta):
@@ -83,7 +85,7 @@ def steady_state(snapshots, profile, scene, n_blocks):
         ``theta_1_mc`` (Mohr–Coulomb); ``nu`` (bulk solid fraction); each with
         ``*_err``; the means of :func:`microstructure` over the bulk of the
         snapshots (:func:`micromacro.analysis.bulk.bulk_only`) and :func:`anisotropies` of their contacts
-        pooled over the window, with block errors.
+        pooled over the window, with block errors; for polygons also :func:`polygon_state`'s keys.
     """
     from ... import cg
     from ...micro import stress_analysis
@@ -119,6 +121,8 @@ def steady_state(snapshots, profile, scene, n_blocks):
     for name, value in anisotropies(bulk).items():
         spread = np.std([b[name] for b in blocks], ddof=1) / np.sqrt(len(blocks)) if len(blocks) > 1 else np.nan
         row[name], row[name + "_err"] = float(value), float(spread)
+    if scene.sides:
+        row.update(polygon_state(snapshots, bulk, profile, scene, n_blocks))
     return row
 
 
@@ -181,3 +185,199 @@ def extrapolation(table, min_points=3):
         out.append({"n_points": k, "I_min": float(sub["I"].min()), "mu0": mu.values["mu0"],
                     "mu0_err": mu.stderr["mu0"], "nu0": nu.values["nu0"], "nu0_err": nu.stderr["nu0"]})
     return out
+
+
+# --------------------------------------------------------------------- polygons (S2b, seed 004 §4.1, §4.3)
+def clusters(n, i, j, branch=None, period=None, mass=None):
+    """Clusters of the graph of ``n`` grains linked by the bonds (i, j) (seed 004 §4.3, eqs. 17–19).
+
+    A cluster is a connected component with at least one bond (isolated grains belong to none). The
+    components are found by a breadth-first search over the bonds; a bond that reaches a grain the
+    search has already met closes an independent loop, so the loops L_ss are counted directly and
+    eq. 18, N_ss + L_ss = N_b + N_c, is a check of the bookkeeping (``identity``), not a definition.
+
+    Parameters
+    ----------
+    n : int
+        Grains (the denominator of X_c).
+    i, j : int arrays [b]
+        Bonded pairs (each pair once, i != j).
+    branch : ndarray [b, 2], optional
+        Branch vectors x_j − x_i (m, minimum image): grains are unwrapped along the search, and a loop
+        whose branch vectors do not add up to zero (by more than half a period) winds round the periodic
+        x axis: its cluster *spans* the cell.
+    period : float, optional
+        Periodic width L (m), with ``branch``.
+    mass : ndarray [n], optional
+        Grain masses (default 1 each) for the mass-averaged size.
+
+    Returns
+    -------
+    dict
+        ``N_b`` bonds, ``N_ss`` grains in clusters, ``N_c`` clusters, ``L_ss`` independent loops,
+        ``identity`` (eq. 18 holds), ``size_n`` = N_ss/N_c (number-averaged size ⟨N_p⟩_n),
+        ``size_w`` = Σ_k M_k s_k / Σ_k M_k (mass-averaged size ⟨N_p⟩_w, M_k and s_k the mass and grain
+        count of cluster k), ``largest`` (grains), ``X_c`` = N_c ⟨N_p⟩_n / n (eq. 17), ``z2`` = 2 N_b/n
+        (bonds per grain), ``spanning`` (clusters winding round x; 0 without ``branch``), ``extent_x`` (largest
+        unwrapped x extent of a cluster, m; NaN without ``branch``), ``label`` [n] (cluster index, −1 for none).
+    """
+    i, j = np.asarray(i, dtype=np.int64), np.asarray(j, dtype=np.int64)
+    mass = np.ones(n) if mass is None else np.asarray(mass, dtype=float)
+    n_b = len(i)
+    adjacency = [[] for _ in range(n)]
+    for b in range(n_b):
+        adjacency[i[b]].append((b, j[b], 1.0))
+        adjacency[j[b]].append((b, i[b], -1.0))
+    label = np.full(n, -1, np.int64)
+    pos = np.zeros((n, 2))
+    used = np.zeros(n_b, dtype=bool)
+    sizes, masses, loops, spanning, extent = [], [], 0, 0, np.nan
+    for root in range(n):
+        if label[root] >= 0 or not adjacency[root]:
+            continue
+        k, queue, members, winds = len(sizes), [root], [root], False
+        label[root] = k
+        while queue:
+            a = queue.pop(0)
+            for b, other, sign in adjacency[a]:
+                if used[b]:
+                    continue
+                used[b] = True
+                step = sign * branch[b] if branch is not None else 0.0
+                if label[other] < 0:
+                    label[other] = k
+                    pos[other] = pos[a] + step
+                    members.append(other)
+                    queue.append(other)
+                else:
+                    loops += 1
+                    if branch is not None and abs(pos[a][0] + step[0] - pos[other][0]) > 0.5 * period:
+                        winds = True
+        members = np.array(members)
+        sizes.append(len(members))
+        masses.append(mass[members].sum())
+        spanning += int(winds)
+        if branch is not None:
+            extent = np.nanmax([extent, np.ptp(pos[members, 0])])
+    sizes, masses = np.array(sizes, dtype=float), np.array(masses)
+    n_c, n_ss = len(sizes), int(sizes.sum())
+    return {"N_b": n_b, "N_ss": n_ss, "N_c": n_c, "L_ss": loops, "identity": n_ss + loops == n_b + n_c,
+            "size_n": n_ss / n_c if n_c else np.nan,
+            "size_w": float(np.sum(masses * sizes) / masses.sum()) if n_c else np.nan,
+            "largest": int(sizes.max()) if n_c else 0, "X_c": n_c * (n_ss / n_c if n_c else 0.0) / n,
+            "z2": 2.0 * n_b / n, "spanning": spanning, "extent_x": float(extent), "label": label}
+
+
+def side_side_clusters(snapshot):
+    """:func:`clusters` of the free grains of a polygon snapshot linked by their side–side contacts
+    (seed 004 §4.3: ss contacts with wall grains left out; X_c over the free grains)."""
+    from ...dem.polygons import C_SIDE_SIDE
+
+    free = snapshot.group < 0
+    c = snapshot.contacts
+    j = np.where(c.j < 0, 0, c.j)
+    ss = (snapshot.extra["contact_class"] == C_SIDE_SIDE) & (c.j >= 0) & free[c.i] & free[j]
+    index = np.cumsum(free) - 1  # free grains renumbered 0 .. N-1
+    return clusters(int(free.sum()), index[c.i[ss]], index[j[ss]], c.branch[ss],
+                    float(snapshot.box_hi[0] - snapshot.box_lo[0]), snapshot.mass[free])
+
+
+def contact_classes(snapshot):
+    """Simple and double contacts of the free grains of a polygon snapshot (seed 004 §4.1, fig. 7, fig. 12).
+
+    Per free grain: c₁ simple contacts (side–vertex, and vertex–vertex counted as simple) and c₂ double
+    (side–side) ones, any partner (wall grains included), c = c₁ + c₂; a grain with c = 0 is a rattler.
+
+    Returns
+    -------
+    dict
+        ``z1_star``, ``z2_star`` (mean c₁, c₂ over the non-rattlers; isostatic: z₁* + 2 z₂* = 6),
+        ``z12`` = z₁* + 2 z₂*, and of the contacts between free grains ``k_ss`` and ``k_vv`` (shares of
+        side–side and of vertex–vertex contacts).
+    """
+    from ...dem.polygons import C_SIDE_SIDE, C_VERTEX_VERTEX
+    from ...micro import select_contacts
+
+    free = snapshot.group < 0
+    c, cls = snapshot.contacts, snapshot.extra["contact_class"]
+    wall = c.j < 0
+    j = np.where(wall, 0, c.j)
+    ends = [(c.i, free[c.i]), (j, free[j] & ~wall)]
+    count = np.zeros((2, snapshot.n))
+    for k, double in enumerate((False, True)):
+        mine = (cls == C_SIDE_SIDE) == double
+        for grain, keep in ends:
+            count[k] += np.bincount(grain[mine & keep], minlength=snapshot.n)
+    count = count[:, free]
+    loaded = count.sum(axis=0) > 0
+    z1, z2 = (count[:, loaded].mean(axis=1) if loaded.any() else (np.nan, np.nan))
+    inner = free[c.i] & free[j] & ~wall
+    n_inner = max(int(inner.sum()), 1)
+    return {"z1_star": float(z1), "z2_star": float(z2), "z12": float(z1 + 2 * z2),
+            "k_ss": float(np.sum(inner & (cls == C_SIDE_SIDE)) / n_inner),
+            "k_vv": float(np.sum(inner & (cls == C_VERTEX_VERTEX)) / n_inner)}
+
+
+def partial_stresses(snapshot, lo, hi, v_ref):
+    """σ_xy and σ_yy of the region [lo, hi) (:func:`micromacro.cg.cell`) and the contact parts σ^ss_xy and
+    σ^sv_xy carried by side–side and by simple contacts (seed 004 eq. 16, σ = σ^ss + σ^sv + kinetic): [4] (Pa)."""
+    from ... import cg
+    from ...dem.polygons import C_SIDE_SIDE
+
+    total = cg.cell(snapshot, lo=lo, hi=hi, v_ref=v_ref).data["stress"]
+    double = snapshot.extra["contact_class"] == C_SIDE_SIDE
+    parts = [cg.cell(Snapshot(**{**snapshot.__dict__, "contacts": snapshot.contacts.select(mask)}), lo=lo, hi=hi,
+                     v_ref=v_ref).data["contact_stress"][0, 1] for mask in (double, ~double)]
+    return np.array([total[0, 1], total[1, 1], *parts])
+
+
+def polygon_state(snapshots, bulk, profile, scene, n_blocks):
+    """The steady polygon-specific rows of one run (seed 004 figs. 7, 12, 13, 15, eqs. 16–19): means over the
+    window's ``snapshots`` with ``n_blocks`` block errors (:func:`block_stats`).
+
+    ``bulk``: the snapshots with their grains outside the bulk band relabelled
+    (:func:`micromacro.analysis.bulk.bulk_only`), for :func:`contact_classes`; the partial frictions
+    μ_ss = σ^ss_xy/σ_xy · μ and μ_sv likewise (μ = |σ_xy|/σ_yy; μ_ss + μ_sv = μ less its kinetic part)
+    over the bulk slab; the clusters (:func:`side_side_clusters`) over all free grains.
+
+    Returns
+    -------
+    dict
+        :func:`contact_classes`' keys, ``mu_ss``, ``mu_sv``, ``clusters_per_grain`` (N_c/N), ``size_n``,
+        ``size_w``, ``X_c``, ``loops_per_ss`` (L_ss/N_ss), ``z2_over_Xc`` (z₂/X_c, 2 for one loopless
+        cluster), ``largest_fraction`` (largest cluster / N), each with ``*_err``; and, not averaged,
+        ``identity_ok`` (eq. 18 held on every snapshot), ``spanning_snapshots`` (snapshots with a cluster
+        winding round the cell) and ``extent_max`` (largest cluster x extent over the window, in d).
+    """
+    from ... import cg
+
+    rows, stress, identity, spanning, extent = [], [], True, 0, 0.0
+    for snap, b in zip(snapshots, bulk):
+        band = bulk_band(snap, scene.wall_thickness, scene.d)
+        lo, hi = np.array([snap.box_lo[0], band[0]]), np.array([snap.box_hi[0], band[1]])
+        stress.append(partial_stresses(snap, lo, hi, cg.sample(profile, "velocity", snap.x)))
+        cl = side_side_clusters(snap)
+        n_free = int(np.sum(snap.group < 0))
+        identity &= bool(cl["identity"])
+        spanning += int(cl["spanning"] > 0)
+        extent = max(extent, cl["extent_x"] / scene.d if np.isfinite(cl["extent_x"]) else 0.0)
+        rows.append({**contact_classes(b), "clusters_per_grain": cl["N_c"] / n_free, "size_n": cl["size_n"],
+                     "size_w": cl["size_w"], "X_c": cl["X_c"],
+                     "loops_per_ss": cl["L_ss"] / cl["N_ss"] if cl["N_ss"] else np.nan,
+                     "z2_over_Xc": cl["z2"] / cl["X_c"] if cl["X_c"] else np.nan,
+                     "largest_fraction": cl["largest"] / n_free})
+    row = {}
+    keys = list(rows[0])
+    value, err = block_stats([[r[k] for k in keys] for r in rows], lambda v: v, n_blocks)
+    for k, name in enumerate(keys):
+        row[name], row[name + "_err"] = float(value[k]), float(err[k])
+
+    def partial(s):
+        mu = abs(s[0]) / s[1]
+        return np.array([mu * s[2] / s[0], mu * s[3] / s[0]])
+
+    value, err = block_stats(stress, partial, n_blocks)
+    for k, name in enumerate(("mu_ss", "mu_sv")):
+        row[name], row[name + "_err"] = float(value[k]), float(err[k])
+    row.update(identity_ok=identity, spanning_snapshots=spanning, extent_max=extent)
+    return row

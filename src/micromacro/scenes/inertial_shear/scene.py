@@ -59,14 +59,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from ... import packing
-from ...dem import Box, ContactModel, Particles, Simulation
+from ...dem import Box, ContactModel, Particles, Simulation, shapes
 from ...io.snapshot import Snapshot
 
 
 # --------------------------------------------------------------------- grains
-def grain_area(radius):
-    """Area of each grain (m²); the one place that knows grains are disks."""
-    return np.pi * np.asarray(radius) ** 2
+#: Grain shapes of the seed-004 cell (the ``grains.shape`` key): sides of the regular polygon, 0 for disks.
+SHAPES = {"disk": 0, "pentagon": 5}
+
+
+def grain_area(radius, sides=0):
+    """Area of each grain (m²): disks πr², regular n-gons of circumradius r (``sides`` = n;
+    :func:`micromacro.dem.shapes.measure`)."""
+    return shapes.measure(np.asarray(radius), 2, sides)
 
 
 # --------------------------------------------------------------------- scene
@@ -86,20 +91,22 @@ class InertialShear:
     n_c: float
     skin: float
     max_overlap: float
+    sides: int = 0
 
     @classmethod
     def from_config(cls, cfg, **override):
         """Scene from (a stage's part of) the validated ``inertial_shear`` section, lengths in d.
 
         The cell's keys (``width``, ``height``, ``wall_thickness``) may be absent
-        (the RCP stage needs none; they are then NaN); ``override`` replaces fields.
+        (the RCP stage needs none; they are then NaN); ``grains.shape`` (absent: disks) sets ``sides``
+        (:data:`SHAPES`; d is then the mean circumscribed diameter); ``override`` replaces fields.
         """
         g, c, i = cfg["grains"], cfg["contact"], cfg["integration"]
         d = g["diameter"]
         values = dict(d=d, size_ratio=g["size_ratio"], density=g["density"], width=cfg.get("width", np.nan) * d,
                       height=cfg.get("height", np.nan) * d, wall_thickness=cfg.get("wall_thickness", np.nan) * d,
                       pressure=cfg["pressure"], kappa=c["kappa"], restitution=c["restitution"], n_c=i["n_c"],
-                      skin=i["skin"] * d, max_overlap=i["max_overlap"])
+                      skin=i["skin"] * d, max_overlap=i["max_overlap"], sides=SHAPES[g.get("shape", "disk")])
         values.update(override)
         return cls(**values)
 
@@ -125,40 +132,50 @@ class InertialShear:
         """Nominal γ̇ = I/τ (1/s)."""
         return inertial_number / self.time_unit
 
+    @property
+    def label(self):
+        """The scene's name in logs: ``inertial_shear`` (disks, S2) or ``polygon_shear`` (S2b)."""
+        return "polygon_shear" if self.sides else "inertial_shear"
+
 
 # --------------------------------------------------------------------- isotropic compression
-def _periodic_sim(scene, x, radius, length, model=None):
+def _periodic_sim(scene, x, radius, length, model=None, theta=None):
+    """Doubly periodic box of the scene's grains: disks without rotation, or polygons at angles ``theta``."""
     box = Box(np.zeros(2), np.asarray(length, dtype=float), periodic=(True, True))
-    particles = Particles.create(x, radius, scene.density, rotation=False)
+    polygon = dict(sides=scene.sides, theta=theta) if scene.sides else {}
+    particles = Particles.create(x, radius, scene.density, rotation=bool(scene.sides), **polygon)
     return Simulation(particles, box, model or scene.contact_model(), n_c=scene.n_c, skin=scene.skin,
                       max_overlap=scene.max_overlap)
 
 
-def _relax(scene, x, radius, length, model, opts):
+def _relax(scene, x, radius, length, model, opts, theta=None):
     """Relax from rest at fixed box: cycles of ``opts["relax"]`` t_c, each restarted from rest (a quench),
     until p changes by less than 1 % of σ_yy between cycles (at most ``opts["cycles"]``).
 
-    Returns positions, the contact pressure p = tr σ/2 (Pa) and the steps taken.
+    Returns positions, orientations (polygons; None for disks), the contact pressure p = tr σ/2 (Pa)
+    and the steps taken.
     """
     n_steps = int(np.ceil(opts["relax"] * scene.n_c))
     p_old, steps = np.inf, 0
     for _ in range(int(opts["cycles"])):
-        sim = _periodic_sim(scene, x, radius, length, model)
+        sim = _periodic_sim(scene, x, radius, length, model, theta)
         sim.run(n_steps)
         steps += n_steps
-        x = sim.snapshot().x
+        snap = sim.snapshot()
+        x, theta = snap.x, snap.extra.get("theta")
         p = float(np.trace(sim.measure()["stress_contact"])) / 2
         if abs(p - p_old) < 0.01 * scene.pressure:
             break
         p_old = p
-    return x, p, steps
+    return x, theta, p, steps
 
 
 def compress_isotropic(scene, radius, length, rng, opts, progress=lambda record: None):
-    """Frictionless isotropic compression of disks in a doubly periodic box (rigid-limit RCP protocol).
+    """Frictionless isotropic compression of disks or polygons in a doubly periodic box (rigid-limit RCP
+    protocol).
 
-    Grains start at random (:func:`micromacro.packing.random_placement`) at solid fraction
-    ``opts["start"]``. Each stage shrinks the box and the positions
+    Grains start at random (:func:`micromacro.packing.random_placement`, bounding circles apart; polygons
+    at uniform random angles, drawn after the positions) at solid fraction ``opts["start"]``. Each stage shrinks the box and the positions
     affinely by a linear strain ε and relaxes the grains from rest
     (:func:`_relax`; restitution e damps the contacts, restarts from rest
     quench the kinetic energy). Approach to jamming (O'Hern et al.'s
@@ -189,22 +206,25 @@ def compress_isotropic(scene, radius, length, rng, opts, progress=lambda record:
         Final positions (m).
     length : ndarray [2]
         Final box lengths (m).
+    theta : ndarray [n] or None
+        Final orientations (rad) of polygons; None for disks.
     records : list of dict
         Per kept stage ``nu``, ``p`` (Pa), ``steps`` (cumulative, undone stages included).
     """
     length = np.asarray(length, dtype=float).copy()
     x = packing.random_placement(rng, radius, length)
-    area = grain_area(radius).sum()
+    theta = rng.uniform(0.0, 2.0 * np.pi, len(radius)) if scene.sides else None
+    area = grain_area(radius, scene.sides).sum()
     model = scene.contact_model()
     records, steps, strain, fine = [], 0, opts["strain"], opts["fine"] / scene.kappa
     for _ in range(int(opts["max_stages"])):
         factor = np.exp(-strain)
-        x_new, p, n = _relax(scene, x * factor, radius, length * factor, model, opts)
+        x_new, theta_new, p, n = _relax(scene, x * factor, radius, length * factor, model, opts, theta)
         steps += n
         if p > 0.1 * scene.pressure and strain > fine:
             strain = max(strain / 2, fine)
             continue
-        x, length = x_new, length * factor
+        x, theta, length = x_new, theta_new, length * factor
         if p < 0.05 * scene.pressure:
             strain = min(2 * strain, opts["strain"])
         record = {"nu": float(area / np.prod(length)), "p": p, "steps": steps}
@@ -214,8 +234,8 @@ def compress_isotropic(scene, radius, length, rng, opts, progress=lambda record:
             break
     else:
         raise RuntimeError(f"compress_isotropic: p = {p:.4g} Pa < {opts['stop']} sigma_yy after "
-                           f"{opts['max_stages']} stages (raise inertial_shear.compression.max_stages)")
-    return x, length, records
+                           f"{opts['max_stages']} stages (raise {scene.label}.compression.max_stages)")
+    return x, length, theta, records
 
 
 def rcp_from_records(records, pressure):
@@ -254,8 +274,8 @@ def measure_rcp(scene, n_grains, rng, opts, progress=lambda record: None):
         :func:`rcp_from_records` of the sample, plus ``steps`` and ``records``.
     """
     radius = scene.size_law().draw(rng, n_grains) / 2
-    side = np.sqrt(grain_area(radius).sum() / opts["start"])
-    _, _, records = compress_isotropic(scene, radius, np.array([side, side]), rng, opts, progress)
+    side = np.sqrt(grain_area(radius, scene.sides).sum() / opts["start"])
+    _, _, _, records = compress_isotropic(scene, radius, np.array([side, side]), rng, opts, progress)
     return dict(rcp_from_records(records, scene.pressure), steps=records[-1]["steps"], records=records)
 
 
@@ -318,12 +338,14 @@ def make_packing(scene, rng, opts, progress=lambda record: None):
     """
     aspect = (scene.height + scene.wall_thickness) / scene.width
     law = scene.size_law()
-    n = int(round(0.84 * scene.width * scene.width * aspect / law.mean_area()))
+    shape = grain_area(1.0, scene.sides) / grain_area(1.0)  # grain area / bounding disk's (1 for disks)
+    n = int(round(0.84 * scene.width * scene.width * aspect / (law.mean_area() * shape)))
     radius = law.draw(rng, n) / 2
-    width0 = np.sqrt(grain_area(radius).sum() / opts["start"] / aspect)
-    x, length, records = compress_isotropic(scene, radius, np.array([width0, width0 * aspect]), rng, opts, progress)
+    width0 = np.sqrt(grain_area(radius, scene.sides).sum() / opts["start"] / aspect)
+    x, length, theta, records = compress_isotropic(scene, radius, np.array([width0, width0 * aspect]), rng, opts,
+                                                   progress)
     band = scene.wall_thickness / (scene.height + scene.wall_thickness) * length[1]
-    snap = packing.glue_bands(x, radius, length, band, scene.density)
+    snap = packing.glue_bands(x, radius, length, band, scene.density, sides=scene.sides, theta=theta)
     snap = packing.cell_simulation(snap, scene.density, scene.contact_model(), (0.0, 0.0), n_c=scene.n_c,
                                    skin=scene.skin, max_overlap=scene.max_overlap).snapshot()  # with its contacts
     group = snap.group

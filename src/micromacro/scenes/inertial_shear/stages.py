@@ -1,4 +1,4 @@
-"""Scene S2, its stages: the hooks of the generic packing, run and steady stages, and S2's own stages (the
+"""Scenes S2 and S2b (disks or pentagons in the seed-004 cell), their stages: the hooks of the generic packing, run and steady stages, and S2's own stages (the
 random close packing, the stability probes, the rigid-limit repeats, the polar fits and the extrapolation
 against cost), with the pipeline's signature ``(inputs, outputs, params, wildcards, log, threads)``."""
 import time
@@ -43,7 +43,7 @@ def _shear(scene, start, inertial_number, strain, cfg, logger, label, checkpoint
 
 
 def packing(cfg, rng, logger):
-    """The dense S2 packing between glued-grain walls (:func:`.scene.make_packing`): (snapshot, statistics)."""
+    """The dense S2 (S2b) packing between glued-grain walls (:func:`.scene.make_packing`): (snapshot, statistics)."""
     def progress(record):
         logger.info("compression: nu = %.5f, p = %.4g Pa, %d steps", record["nu"], record["p"], record["steps"])
 
@@ -56,7 +56,7 @@ def shear(cfg, run, start, logger, checkpoint):
     (simulation, series, snapshots, wall s, CPU s, statistics)."""
     scene, inertial = _scene(cfg), run["inertial"]
     sim, series, snapshots, wall, cpu = _shear(scene, start, inertial, run["strain"], cfg, logger,
-                                               f"inertial_shear I{inertial:g}", checkpoint=checkpoint)
+                                               f"{scene.label} I{inertial:g}", checkpoint=checkpoint)
     stats = dict(inertial_number=inertial, shear_rate=scene.shear_rate(inertial), dt=sim.dt, t_c=sim.t_c,
                  steps=sim.step, particle_steps=sim.step * sim.n)
     return sim, series, snapshots, wall, cpu, stats
@@ -69,16 +69,16 @@ def steady_row(scene, meta, fields, snapshots, series, t_from, cfg):
 
 
 def rcp(inputs, outputs, params, wildcards, log=None, threads=1):
-    """Random close packing of S2's size law: isotropic frictionless compression of periodic samples,
+    """Random close packing of S2's (S2b's) size law: isotropic frictionless compression of periodic samples,
     each sample compressed once per relaxation protocol (``rcp.relax_cycles``)."""
-    logger = get_logger("inertial_shear_rcp", log)
     cfg = params["scene"]
     scene = _scene(cfg)
+    logger = get_logger(f"{scene.label}_rcp", log)
     start, samples, steps = time.perf_counter(), [], 0
     for relax in cfg["rcp"]["relax_cycles"]:
         opts = dict(cfg["compression"], relax=relax)
         for k in range(cfg["rcp"]["samples"]):
-            seed = stage_seed(params["seed"], "inertial_shear", "rcp", str(k))
+            seed = stage_seed(params["seed"], scene.label, "rcp", str(k))
             result = sc.measure_rcp(scene, cfg["rcp"]["grains"], np.random.default_rng(seed), opts)
             logger.info("relax %g t_c, sample %d (seed %d): nu(sigma_yy) = %.5f, nu_J = %.5f, B = %.4g Pa, %d steps",
                         relax, k, seed, result["nu_p"], result["nu_J"], result["bulk_modulus"], result["steps"])
@@ -87,7 +87,7 @@ def rcp(inputs, outputs, params, wildcards, log=None, threads=1):
     summary = sc.rcp_summary(samples)
     logger.info("RCP: %s", summary)
     write_json(outputs["rcp"], {"provenance": provenance(params, steps=steps), "samples": samples, **summary})
-    perf(outputs["perf"], "inertial_shear_rcp", time.perf_counter() - start, steps, cfg["rcp"]["grains"], threads)
+    perf(outputs["perf"], f"{scene.label}_rcp", time.perf_counter() - start, steps, cfg["rcp"]["grains"], threads)
 
 
 def probe(inputs, outputs, params, wildcards, log=None, threads=1):
