@@ -184,3 +184,9 @@ polygon_shear:            # scene S2b: S2's cell and protocol with frictionless 
     inertial_numbers: [2.0e-3, 1.0e-3]
     strain: 0.5           # strain per continued run
     kappas: []            # no rigid-limit repeat (left: docs/s2b.md)
+  probe:                  # the rigid limit, dt and e for pentagons at one I: one varied at a time from the above
+    inertial_number: 0.01 # nominal I of the probes
+    strain: 2.0           # strain per probe (S2: 8)
+    kappas: [1.0e+3, 1.0e+5]
+    n_cs: [50]
+    restitutions: [0.2]

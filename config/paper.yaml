@@ -162,3 +162,9 @@ polygon_shear:            # scene S2b as published (seed 004, pentagons): 15 000
   min_time: 200           # ... to 50 at I = 0.25
   samples: 2000
   snapshots: 100
+  probe:                  # the rigid limit, dt and e for pentagons at one small I
+    inertial_number: 1.0e-3
+    strain: 2.0
+    kappas: [1.0e+3, 1.0e+4, 1.0e+5]
+    n_cs: [10, 50]
+    restitutions: [0.01, 0.2]

@@ -157,3 +157,9 @@ polygon_shear:            # scene S2b (pentagons) at a toy size
     inertial_numbers: [0.02]
     strain: 0.25
     kappas: []
+  probe:
+    inertial_number: 0.1
+    strain: 0.3
+    kappas: [3.0e+3]
+    n_cs: []
+    restitutions: []

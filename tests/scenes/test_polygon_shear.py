@@ -159,8 +159,12 @@ def test_pentagon_comparison_rows_and_verdicts():
     fits = {"mu": _report(mu0=0.185, a=0.4, alpha=0.5), "nu": _report(nu0=0.853, b=0.2, beta=0.6),
             "sin_phi_star": _report(mu0=0.18, a=0.4, alpha=0.5)}
     disks = pd.DataFrame([_row(0.19, 0.34, nu=0.845)])
+    ref = {"kappa": 1e4, "n_c": 25, "restitution": 0.05, "status": "ok", "inertial_number": 0.01, "mu": 0.25,
+           "mu_err": 0.003, "nu": 0.85, "nu_err": 0.001, "z_star": 3.5, "z_star_err": 0.02}
+    probes = [ref, dict(ref, kappa=1e5, mu=0.27), dict(ref, kappa=1e3, mu=0.2)]
     out = seed004.compare_pentagons(table, fits, {"nu_p": 0.852, "nu_p_err": 0.001}, disks,
-                                    {"mu": _report(mu0=0.1, a=0.5, alpha=0.5)})
+                                    {"mu": _report(mu0=0.1, a=0.5, alpha=0.5)}, probes,
+                                    {"kappa": 1e4, "n_c": 25, "restitution": 0.05})
     verdict = dict(zip(out["quantity"], out["verdict"]))
     assert verdict["mu0 (eq. 10 fit)"] == "agree" and verdict["beta (eq. 11 fit)"] == "agree"
     assert verdict["X_c at the lowest I = 0.001 (paper: quasistatic) (eq. 17)"] == "miss"  # 0.6 vs 0.77
@@ -168,5 +172,21 @@ def test_pentagon_comparison_rows_and_verdicts():
     assert verdict["runs where N_ss + L_ss = N_b + N_c failed on a snapshot (eq. 18)"] == "miss"
     assert verdict["mu0(pentagons) - mu0(disks) (eq. 10 fits)"] == "agree"  # 0.085 vs 0.08
     assert verdict["nu(pentagons, I = 0.2) - nu(disks, I = 0.19) (paper: nearly equal for I >= 1e-2)"] == "agree"
+    assert verdict["mu(kappa = 100000) - mu(kappa = 10000) at I = 0.01"] == "miss"  # 0.02 > 0.01
+    assert not any("kappa = 1000)" in q for q in out["quantity"])  # the softer probe charts only
     assert not any(q.startswith("mu0(pentagons)") for q in
                    seed004.compare_pentagons(table, fits, {"nu_p": 0.852, "nu_p_err": None})["quantity"])
+
+
+def test_solid_fraction_of_pentagons_is_their_share_of_the_bounding_disks():
+    from micromacro.packing import solid_fraction
+
+    group = [0, 0, -1, -1, 1, 1]
+    x = [[1.0, 0.0], [3.0, 0.0], [1.0, 2.0], [3.0, 2.5], [1.0, 5.0], [3.0, 5.0]]
+    disks = _snapshot([(2, 3)], [C_SIDE_VERTEX], group, x)
+    disks.extra.clear()
+    pentagons = _snapshot([(2, 3)], [C_SIDE_VERTEX], group, x)
+    disk = np.pi * 0.25  # free grains wholly between the walls' mean lines, the wall grains cut in half
+    assert solid_fraction(disks) == pytest.approx(2 * disk / (10.0 * 5.0 - 4 * disk / 2))
+    pentagon = polygon_area(0.5, 5)
+    assert solid_fraction(pentagons) == pytest.approx(2 * pentagon / (10.0 * 5.0 - 4 * pentagon / 2))

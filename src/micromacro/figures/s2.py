@@ -352,12 +352,12 @@ def cost_accuracy(table, perf, extrapolation, out):
     save(fig, out)
 
 
-def stability(probes, cfg, out):
+def stability(probes, cfg, out, scene="S2"):
     """Probe results (μ, ν, z*) against κ, dt/t_c and e at a fixed I; refused runs marked ✕ at their value.
 
     ``cfg`` names the reference (the study's ``kappa``, ``n_c``, ``restitution``); each panel
     varies one of them, the others at the reference. Shaded: the reference
-    run's μ ± 2 standard errors (drift = a point outside it).
+    run's μ ± 2 standard errors (drift = a point outside it). ``scene``: its name in the title.
     """
     from ..scenes.inertial_shear import reference as study_reference
 
@@ -391,5 +391,5 @@ def stability(probes, cfg, out):
             if row == 0 and any(p["status"] != "ok" for p in group):
                 ax.legend(fontsize=6)
     i_probe = probes[0]["inertial_number"] if probes else float("nan")
-    _title(fig, f"S2 stability probes at nominal I = {i_probe:g}: one parameter varied, shaded = reference ± 2σ")
+    _title(fig, f"{scene} stability probes at nominal I = {i_probe:g}: one parameter varied, shaded = reference ± 2σ")
     save(fig, out)

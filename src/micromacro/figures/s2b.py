@@ -219,3 +219,8 @@ def fig15_clusters(table, out):
     ax.legend(fontsize=5)
     s2._title(fig, "S2b clusters of side–side contacts (seed 004 figs. 14-15, eqs. 17-19)")
     save(fig, out)
+
+
+def stability(probes, cfg, out):
+    """S2b's probes (μ, ν, z*) against κ, dt/t_c and e at a fixed I (:func:`micromacro.figures.s2.stability`)."""
+    s2.stability(probes, cfg, out, scene="S2b (pentagons)")

@@ -177,9 +177,15 @@ def solid_fraction(state):
     φ = Σ_free π r_i² / (L H − A_walls), with H = :func:`wall_gap` and A_walls the area of
     the wall grains' parts that reach between the two mean heights (for bonded rows of
     diameter d: L π d/4, one disk per column), i.e. the fraction of the free area.
+    Regular polygons (``state.extra["sides"]``): each grain's part between the lines is its bounding
+    disk's times the polygon's share of that disk's area (exact for grains wholly between the lines; the
+    orientation of the few grains the lines cut is not followed).
     """
     y, r = state.x[:, 1], state.radius
     lo, hi = y[state.group == BOTTOM].mean(), y[state.group == TOP].mean()
     inside = _area_below(y, r, hi) - _area_below(y, r, lo)
+    sides = int(state.extra.get("sides", 0))
+    if sides:
+        inside = inside * (polygon_area(1.0, sides) / np.pi)
     free = state.group < 0
     return float(inside[free].sum() / (width_of(state) * (hi - lo) - inside[~free].sum()))

@@ -199,7 +199,7 @@ def s2b_table1_angles(table):
     return table1(pd.read_csv(table), PENTAGON_TABLE1)
 
 
-def compare_pentagons(table, fits, rcp, disks=None, disk_fits=None):
+def compare_pentagons(table, fits, rcp, disks=None, disk_fits=None, probes=(), reference=None):
     """Rows of ``s2b_vs_paper.csv`` for the numbers seed 004 reports for pentagons (verdicts as
     :func:`compare_with_paper`).
 
@@ -210,7 +210,8 @@ def compare_pentagons(table, fits, rcp, disks=None, disk_fits=None):
     Quantities given at one I are compared at the measured I nearest it in log I (named in the quantity);
     the quasistatic ones at the lowest I reached, which the quantity names. ``disks``, ``disk_fits``: S2's
     steady table and fit reports, for the comparisons of pentagons with disks (μ₀ larger by 0.08 ± 0.02;
-    μ and ν nearly equal at I ≈ 0.2: ± 0.03 and ± 0.01).
+    μ and ν nearly equal at I ≈ 0.2: ± 0.03 and ± 0.01). ``probes``, ``reference``: S2b's stability probes
+    and the study's κ, n_c, e, compared as S2's (:func:`_probe_rows`).
     """
     t = table.sort_values("I")
     low, high = t.iloc[0], nearest_row(t, PENTAGON_TABLE1[1]["I"])
@@ -279,14 +280,20 @@ def compare_pentagons(table, fits, rcp, disks=None, disk_fits=None):
             comparison_row(f"nu(pentagons, I = {high['I']:.3g}) - nu(disks, I = {dh['I']:.3g}) (paper: nearly equal "
                            "for I >= 1e-2)", 0.0, high["nu"] - dh["nu"], np.hypot(high["nu_err"], dh["nu_err"]), 0.01),
         ]
+    if reference is not None:
+        rows += _probe_rows(list(probes), reference)
     return comparison_table(rows)
 
 
-def s2b_vs_paper(table, fits, rcp, disks=None, disk_fits=None):
-    """``s2b_vs_paper.csv`` from the artifacts: S2b's steady table, its fits and RCP record, and (where S2 is
-    enabled) S2's steady table and fits (:func:`compare_pentagons`)."""
+def s2b_vs_paper(table, fits, rcp, probes, cfg, disks=None, disk_fits=None):
+    """``s2b_vs_paper.csv`` from the artifacts: S2b's steady table, its fits, RCP record and probes, and (where
+    S2 is enabled) S2's steady table and fits (:func:`compare_pentagons`); ``cfg``: the ``polygon_shear`` keys
+    naming the reference probe."""
     import pandas as pd
+
+    from ..scenes.inertial_shear import reference
 
     return compare_pentagons(pd.read_csv(table), read_json(fits)["fits"], read_json(rcp),
                              None if disks is None else pd.read_csv(disks),
-                             None if disk_fits is None else read_json(disk_fits)["fits"])
+                             None if disk_fits is None else read_json(disk_fits)["fits"],
+                             [read_json(p) for p in probes], reference(cfg))

@@ -1,4 +1,10 @@
-"""Scene S2, its physics: inertial plane shear of frictionless polydisperse disks between glued-grain walls (seed 004).
+"""Scene S2, its physics: inertial plane shear of frictionless polydisperse disks between glued-grain walls (seed 004);
+with ``grains.shape: pentagon`` the same cell and protocol for regular pentagons (scene S2b, ``polygon_shear``).
+
+Pentagons (S2b, docs/s2b.md): circumscribed diameters of the same size law (equal area per class on
+[D_min, 2 D_min], d their mean), random orientations drawn after the positions, masses ρ × polygon area,
+rotating, contacts by the engine's per-vertex law (:mod:`micromacro.dem.polygons`); everything below
+holds for them with "disk" read as "pentagon" and π r² as the polygon's area (:func:`grain_area`).
 
 Geometry (seed 004 §2.2, REFERENCE §S2): disks whose diameters fill the
 interval [D_min, 2 D_min] with equal area in every diameter class (number

@@ -5,13 +5,13 @@ The cell, protocol, hooks, keys and runs are S2's (:mod:`micromacro.scenes.inert
 reads ``grains.shape: pentagon`` (regular pentagons of circumscribed diameters in [D_min, 2 D_min], equal
 area per class, random orientations, rotating; the engine's per-vertex law, :mod:`micromacro.dem.polygons`),
 and its steady rows then add the contact classes, partial frictions and side–side clusters
-(:func:`micromacro.scenes.inertial_shear.analysis.polygon_state`). Its own stages are S2's RCP and polar
-fits for its own section; its figures (:mod:`micromacro.figures.s2b`) draw the pentagons beside S2's disks
+(:func:`micromacro.scenes.inertial_shear.analysis.polygon_state`). Its own stages are S2's RCP, polar fits
+and stability probes for its own section; its figures (:mod:`micromacro.figures.s2b`) draw the pentagons beside S2's disks
 where S2 is enabled; its paper numbers are in :mod:`micromacro.papers.seed004`. docs/s2b.md.
 """
 from ...analysis.fitting import Fit
 from ..base import Scene, figure, table
-from ..inertial_shear import KEYS, cell_stages, checker, runs
+from ..inertial_shear import KEYS, cell_stages, checker, probe_names, runs
 
 NAME = "polygon_shear"
 CATEGORY = "S2b inertial shear of frictionless pentagons (seed 004)"
@@ -19,9 +19,13 @@ _S2 = "micromacro.scenes.inertial_shear"
 
 
 def declare(config):
-    """S2b's own stages (its RCP and polar fits), its figures and its tables; S2's steady table and fits are
-    inputs of the side-by-side figures and rows when S2 is enabled."""
+    """S2b's own stages (its RCP, polar fits and κ, dt, e probes), its figures and its tables; S2's steady table
+    and fits are inputs of the side-by-side figures and rows when S2 is enabled."""
+    from ...config import stage_params
+
     own = cell_stages(config, NAME)
+    compare = {"scene": stage_params(config, NAME, "compare")}
+    probes = {"probes": [f"results/runs/{NAME}/probes/{name}.json" for name in probe_names(config[NAME])]}
     steady = {"table": f"results/fits/{NAME}/steady.csv", "fits": f"results/fits/{NAME}/fits.json"}
     rcp = {"rcp": f"results/packings/{NAME}_rcp.json"}
     disks = ({"disks": "results/fits/inertial_shear/steady.csv", "disk_fits": "results/fits/inertial_shear/fits.json"}
@@ -32,7 +36,7 @@ def declare(config):
         return figure(name, f"micromacro.figures.s2b:{draw}", inputs, CATEGORY)
 
     return [
-        own["rcp"], own["polar"],
+        own["rcp"], own["polar"], own["probe"],
         fig("s2b_fig03_delta", "fig03_delta", {**table_only, **disks}),
         fig("s2b_fig04_mu_I", "fig04_mu_I", {**steady, **disks}),
         fig("s2b_fig05_nu_I", "fig05_nu_I", {**steady, **rcp, **disks}),
@@ -42,7 +46,9 @@ def declare(config):
         fig("s2b_fig12_side_side", "fig12_side_side", table_only),
         fig("s2b_fig13_partial_friction", "fig13_partial_friction", table_only),
         fig("s2b_fig15_clusters", "fig15_clusters", table_only),
-        table("s2b_vs_paper", "micromacro.papers.seed004:s2b_vs_paper", {**steady, **rcp, **disks}, CATEGORY),
+        figure("s2b_stability", "micromacro.figures.s2b:stability", probes, CATEGORY, compare),
+        table("s2b_vs_paper", "micromacro.papers.seed004:s2b_vs_paper", {**steady, **rcp, **probes, **disks}, CATEGORY,
+              compare),
         table("s2b_table1_angles", "micromacro.papers.seed004:s2b_table1_angles", table_only, CATEGORY),
     ]
 
