@@ -153,7 +153,8 @@ def _probe_rows(probes, reference):
     """Rigid-limit, time-step and restitution checks: differences between a probe and the reference probe
     (the study's κ, n_c, e) that the paper's model (rigid grains, e = 0, exact dynamics) says vanish, for the
     probes that vary one of them towards that model (stiffer κ, smaller dt) or e at either side. Each difference
-    is held to the precision the issue asks of that quantity (μ₀ ± 0.01, ν₀ ± 0.005, z* ± 0.1)."""
+    is held to the precision the issue asks of that quantity (μ₀ ± 0.01, ν₀ ± 0.005, z* ± 0.1; polygons' probes
+    also k_ss ± 0.03 and z₁* + 2 z₂* ± 0.2, S2b's bounds on them)."""
     ok = [p for p in probes if p["status"] == "ok"]
     keys = ("kappa", "n_c", "restitution")
     ref = next((p for p in ok if all(p[k] == reference[k] for k in keys)), None)
@@ -165,7 +166,9 @@ def _probe_rows(probes, reference):
         if len(varied) != 1 or (varied[0] in ("kappa", "n_c") and p[varied[0]] < ref[varied[0]]):
             continue
         key = varied[0]
-        for name, bound in (("mu", 0.01), ("nu", 0.005), ("z_star", 0.1)):  # the issue's bounds on mu0, nu0, z*
+        checks = (("mu", 0.01), ("nu", 0.005), ("z_star", 0.1))  # the issue's bounds on mu0, nu0, z*
+        checks += (("k_ss", 0.03), ("z12", 0.2)) if "k_ss" in p and "k_ss" in ref else ()  # polygons: S2b's bounds
+        for name, bound in checks:
             rows.append(comparison_row(
                 f"{name}({key} = {p[key]:g}) - {name}({key} = {ref[key]:g}) at I = {p['inertial_number']:g}",
                 0.0, p[name] - ref[name], np.hypot(p[name + "_err"], ref[name + "_err"]), bound))

@@ -133,7 +133,8 @@ def probe_summary(series, snapshots, scene, steady_from, n_blocks):
     (t ≥ ``steady_from`` · t_end); ``nu``: solid fraction between the walls
     (:func:`micromacro.packing.solid_fraction`) and ``z_star`` (:func:`microstructure`)
     of the bulk grains (:func:`micromacro.analysis.bulk.bulk_band`, as in :func:`steady_state`) of the
-    window's snapshots; standard errors from ``n_blocks`` blocks (:func:`block_stats`).
+    window's snapshots; standard errors from ``n_blocks`` blocks (:func:`block_stats`); for polygons also
+    ``k_ss`` and ``z12`` = z₁* + 2 z₂* of the bulk (:func:`contact_classes`).
     """
     t = np.asarray(series["t"])
     window = t >= steady_from * t[-1]
@@ -143,8 +144,15 @@ def probe_summary(series, snapshots, scene, steady_from, n_blocks):
     bulk = [bulk_only(s, bulk_band(s, scene.wall_thickness, scene.d)) for s in snaps]
     state = [[packing.solid_fraction(s), microstructure(b)["z_star"]] for s, b in zip(snaps, bulk)]
     (nu, z), (nu_err, z_err) = block_stats(state, lambda v: v, n_blocks)
-    return {"mu": float(mu), "mu_err": float(mu_err), "nu": float(nu), "nu_err": float(nu_err), "z_star": float(z),
-            "z_star_err": float(z_err)}
+    out = {"mu": float(mu), "mu_err": float(mu_err), "nu": float(nu), "nu_err": float(nu_err), "z_star": float(z),
+           "z_star_err": float(z_err)}
+    if scene.sides:
+        names = ("k_ss", "z12")
+        classes = [[contact_classes(b)[k] for k in names] for b in bulk]
+        value, err = block_stats(classes, lambda v: v, n_blocks)
+        for k, name in enumerate(names):
+            out[name], out[name + "_err"] = float(value[k]), float(err[k])
+    return out
 
 
 #: Table 1 of seed 004 for disks (I; φ, φ*, θ₁ by eq. 7 and Mohr–Coulomb's θ₁ in degrees; Δ).
