@@ -80,7 +80,7 @@ def fig04_mu_I(table, fits, out, disks=None, disk_fits=None):
     ax.set_ylabel(r"$\mu$")
     ax.set_ylim(0, None)
     ax.legend(fontsize=5.5, loc="upper left")
-    ax.set_title("S2b internal friction of pentagons and disks (seed 004 fig. 4, eq. 10)", fontsize=8)
+    ax.set_title("S2b friction, pentagons and disks (seed 004 fig. 4)", fontsize=8)
     note_unreliable(fig, {"mu": reports["mu"]})
     save(fig, out)
 
@@ -101,7 +101,7 @@ def fig05_nu_I(table, fits, rcp, out, disks=None, disk_fits=None):
     ax.axhspan(v - e, v + e, color="0.5", alpha=0.3, lw=0, hatch="///", label=f"pentagon RCP seed 004: {v} ± {e}")
     ax.set_ylabel(r"solid fraction $\nu$")
     ax.legend(fontsize=5, loc="lower left")
-    ax.set_title("S2b solid fraction of pentagons and disks (seed 004 fig. 5, eq. 11)", fontsize=8)
+    ax.set_title("S2b solid fraction, pentagons and disks (seed 004 fig. 5)", fontsize=8)
     note_unreliable(fig, {"nu": reports["nu"]})
     save(fig, out)
 
