@@ -190,3 +190,53 @@ def test_solid_fraction_of_pentagons_is_their_share_of_the_bounding_disks():
     assert solid_fraction(disks) == pytest.approx(2 * disk / (10.0 * 5.0 - 4 * disk / 2))
     pentagon = polygon_area(0.5, 5)
     assert solid_fraction(pentagons) == pytest.approx(2 * pentagon / (10.0 * 5.0 - 4 * pentagon / 2))
+
+
+@pytest.fixture(scope="module")
+def sheared_pentagons():
+    """A tiny S2b cell (37 free pentagons) packed and sheared at I = 0.02 by S2's hooks."""
+    import logging
+
+    from micromacro.scenes.inertial_shear import stages
+
+    cfg = load(None)
+    section = cfg["polygon_shear"]
+    section.update(width=6, height=8, contact={"kappa": 1e3, "restitution": 0.05},
+                   compression=dict(section["compression"], strain=1e-2, relax=5), min_time=2, samples=10,
+                   snapshots=4)
+    log = logging.getLogger("test_polygon_shear")
+    packed, _ = stages.packing(stage_params(cfg, "polygon_shear", "packing"), np.random.default_rng(3), log)
+    run = stage_params(cfg, "polygon_shear", "run")
+    _, _, snaps, *_ = stages.shear(run, {"inertial": 0.02, "strain": 0.2}, packed, log, None)
+    return s2.InertialShear.from_config(run), packed, snaps
+
+
+def test_sheared_pentagons_classes_agree_with_the_coordination(sheared_pentagons):
+    """On engine snapshots: the packing is of rotating pentagons with glued pentagon walls; z1* + z2* is the
+    coordination's z* (a side-side pair counted once), every class occurs, eq. 18 holds."""
+    scene, packed, snaps = sheared_pentagons
+    assert scene.sides == 5 and packed.extra["sides"] == 5 and packed.omega.shape[1] == 1
+    assert packed.mass == pytest.approx(scene.density * polygon_area(packed.radius, 5))
+    classes = np.concatenate([s.extra["contact_class"] for s in snaps])
+    assert {C_SIDE_VERTEX, C_SIDE_SIDE, C_VERTEX_VERTEX} <= set(classes.tolist())
+    for snap in snaps:
+        k = analysis.contact_classes(snap)
+        assert k["z1_star"] + k["z2_star"] == pytest.approx(analysis.microstructure(snap)["z_star"])
+        cl = analysis.side_side_clusters(snap)
+        assert cl["identity"] and cl["N_b"] == np.sum((snap.extra["contact_class"] == C_SIDE_SIDE)
+                                                      & (snap.group[snap.contacts.i] < 0)
+                                                      & (snap.contacts.j >= 0)
+                                                      & (snap.group[np.maximum(snap.contacts.j, 0)] < 0))
+
+
+def test_partial_frictions_add_up_to_mu_less_its_kinetic_part(sheared_pentagons):
+    from micromacro import cg
+
+    _, _, snaps = sheared_pentagons
+    snap = snaps[-1]
+    lo, hi = snap.box_lo, snap.box_hi  # the whole cell (the tiny bulk may hold no side-side contact)
+    v_ref = np.zeros_like(snap.v)
+    sxy, syy, ss, sv = analysis.partial_stresses(snap, lo, hi, v_ref)
+    kinetic = cg.cell(snap, lo=lo, hi=hi, v_ref=v_ref).data["kinetic_stress"][0, 1]
+    assert ss + sv + kinetic == pytest.approx(sxy, rel=1e-9)
+    assert syy > 0 and ss != 0 and sv != 0
