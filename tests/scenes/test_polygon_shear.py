@@ -146,7 +146,7 @@ def _row(I, mu, **kw):
             "mu_harmonic": mu, "mu_harmonic_err": 0.01, "z1_star": 3.0, "z1_star_err": 0.02, "z2_star": 1.45,
             "z2_star_err": 0.02, "z12": 5.9, "k_ss": 0.12, "k_ss_err": 0.005, "mu_sv": 0.01, "mu_sv_err": 0.005,
             "X_c": 0.6, "X_c_err": 0.01, "loops_per_ss": 0.002, "loops_per_ss_err": 0.001, "z2_over_Xc": 1.8,
-            "z2_over_Xc_err": 0.02, "identity_ok": True}
+            "z2_over_Xc_err": 0.02, "identity_ok": True, "spanning_snapshots": 0}
     return {**base, **kw}
 
 

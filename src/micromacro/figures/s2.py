@@ -306,7 +306,7 @@ def fig11_anisotropy(table, out):
     save(fig, out)
 
 
-def cost_accuracy(table, perf, extrapolation, out):
+def cost_accuracy(table, perf, extrapolation, out, scene="S2"):
     """Cost of each I point and the error of μ₀ and ν₀ against the total CPU time, adding lower-I points.
 
     CPU time = wall time × threads from each run's ``.perf.json`` (measured,
@@ -348,7 +348,7 @@ def cost_accuracy(table, perf, extrapolation, out):
     ax.set_xlabel("total CPU time (s), lowest $I$ annotated")
     ax.set_ylabel("error of the extrapolation")
     ax.legend(fontsize=6)
-    _title(fig, "S2 cost and accuracy")
+    _title(fig, f"{scene} cost and accuracy")
     save(fig, out)
 
 

@@ -224,3 +224,8 @@ def fig15_clusters(table, out):
 def stability(probes, cfg, out):
     """S2b's probes (μ, ν, z*) against κ, dt/t_c and e at a fixed I (:func:`micromacro.figures.s2.stability`)."""
     s2.stability(probes, cfg, out, scene="S2b (pentagons)")
+
+
+def cost_accuracy(table, perf, extrapolation, out):
+    """S2b's cost per I point and the error of μ₀, ν₀ against CPU time (:func:`micromacro.figures.s2.cost_accuracy`)."""
+    s2.cost_accuracy(table, perf, extrapolation, out, scene="S2b (pentagons)")

@@ -209,7 +209,8 @@ def compare_pentagons(table, fits, rcp, disks=None, disk_fits=None, probes=(), r
     Bounds, fixed before the data: S2's for the laws (μ₀ ± 0.01, α ± 0.1, a ± 0.15, ν₀ ± 0.005, b ± 0.05,
     β ± 0.15), Δ ± 0.03, φ ± 1.5°, θ₁ ± 3°, θ_c ± 5°, eq. 15 within 15 %; z₁* ± 0.2, z₂* ± 0.1 and
     z₁* + 2 z₂* ± 0.2 (S2's z* ± 0.1 per constraint); k_ss ± 0.03; X_c ± 0.1; L_ss/N_ss ± 0.005;
-    z₂/X_c ± 0.15; μ_sv/μ ± 0.15 (the paper: μ_sv ≈ 0 below I = 10⁻³); eq. 18 on every snapshot exactly.
+    z₂/X_c ± 0.15; μ_sv/μ ± 0.15 (the paper: μ_sv ≈ 0 below I = 10⁻³); eq. 18 on every snapshot exactly, and
+    no snapshot with a cluster winding round the cell (the paper: none spans the packing).
     Quantities given at one I are compared at the measured I nearest it in log I (named in the quantity);
     the quasistatic ones at the lowest I reached, which the quantity names. ``disks``, ``disk_fits``: S2's
     steady table and fit reports, for the comparisons of pentagons with disks (μ₀ larger by 0.08 ± 0.02;
@@ -268,6 +269,8 @@ def compare_pentagons(table, fits, rcp, disks=None, disk_fits=None, probes=(), r
                  "z2_over_Xc", 0.15),
         comparison_row("runs where N_ss + L_ss = N_b + N_c failed on a snapshot (eq. 18)", 0.0,
                        float(np.sum(~t["identity_ok"].astype(bool))), 0.0, 0.5),
+        comparison_row("snapshots with a side-side cluster winding round the cell (paper: no cluster spans the packing)",
+                       0.0, float(t["spanning_snapshots"].sum()), 0.0, 0.5),
     ]
     if disks is not None:
         d = disks.sort_values("I")

@@ -19,7 +19,7 @@ _S2 = "micromacro.scenes.inertial_shear"
 
 
 def declare(config):
-    """S2b's own stages (its RCP, polar fits and κ, dt, e probes), its figures and its tables; S2's steady table
+    """S2b's own stages (its RCP, polar fits, κ, dt, e probes and the cost chart's refits), its figures and its tables; S2's steady table
     and fits are inputs of the side-by-side figures and rows when S2 is enabled."""
     from ...config import stage_params
 
@@ -36,7 +36,7 @@ def declare(config):
         return figure(name, f"micromacro.figures.s2b:{draw}", inputs, CATEGORY)
 
     return [
-        own["rcp"], own["polar"], own["probe"],
+        own["rcp"], own["polar"], own["probe"], own["extrapolation"],
         fig("s2b_fig03_delta", "fig03_delta", {**table_only, **disks}),
         fig("s2b_fig04_mu_I", "fig04_mu_I", {**steady, **disks}),
         fig("s2b_fig05_nu_I", "fig05_nu_I", {**steady, **rcp, **disks}),
@@ -46,6 +46,9 @@ def declare(config):
         fig("s2b_fig12_side_side", "fig12_side_side", table_only),
         fig("s2b_fig13_partial_friction", "fig13_partial_friction", table_only),
         fig("s2b_fig15_clusters", "fig15_clusters", table_only),
+        fig("s2b_cost_accuracy", "cost_accuracy",
+            {**table_only, "perf": [f"results/runs/{NAME}/{r.name}.perf.json" for r in runs(config[NAME])],
+             "extrapolation": f"results/fits/{NAME}/extrapolation.json"}),
         figure("s2b_stability", "micromacro.figures.s2b:stability", probes, CATEGORY, compare),
         table("s2b_vs_paper", "micromacro.papers.seed004:s2b_vs_paper", {**steady, **rcp, **probes, **disks}, CATEGORY,
               compare),
