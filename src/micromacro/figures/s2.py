@@ -306,7 +306,7 @@ def fig11_anisotropy(table, out):
     save(fig, out)
 
 
-def cost_accuracy(table, perf, extrapolation, out, scene="S2"):
+def cost_accuracy(table, perf, extrapolation, out, scene="S2", mu0=seed004.MU["mu0"], nu0=seed004.NU["nu0"]):
     """Cost of each I point and the error of μ₀ and ν₀ against the total CPU time, adding lower-I points.
 
     CPU time = wall time × threads from each run's ``.perf.json`` (measured,
@@ -314,7 +314,8 @@ def cost_accuracy(table, perf, extrapolation, out, scene="S2"):
     Points are added from the largest I down; each cumulative set's fits of
     eqs. 10–11 (at least three points; the ``inertial_shear_extrapolation`` stage) are drawn on log axes: the fits'
     standard errors (open markers) and the distances to seed 004's
-    μ₀ = 0.100 and ν₀ = 0.8425 (filled); dashed: the bounds 0.01 and 0.005.
+    μ₀ = 0.100 and ν₀ = 0.8425 (filled; ``mu0``, ``nu0``: the paper's values for another scene's grains,
+    named with it in the title by ``scene``); dashed: the bounds 0.01 and 0.005.
     """
     table = pd.read_csv(table).sort_values("I_nominal", ascending=False)
     cpu = {}
@@ -333,9 +334,9 @@ def cost_accuracy(table, perf, extrapolation, out, scene="S2"):
     rows = [(total[s["n_points"] - 1], s["I_min"], s["mu0"], s["mu0_err"], s["nu0"], s["nu0_err"]) for s in sets]
     if rows:
         r = np.array(rows, dtype=float)
-        ax.plot(r[:, 0], np.abs(r[:, 2] - seed004.MU["mu0"]), "o-", color="C3", label=r"$|\mu_0 - 0.100|$")
+        ax.plot(r[:, 0], np.abs(r[:, 2] - mu0), "o-", color="C3", label=rf"$|\mu_0 - {mu0:.3f}|$")
         ax.plot(r[:, 0], r[:, 3], "o:", color="C3", mfc="none", label=r"std. error of $\mu_0$")
-        ax.plot(r[:, 0], np.abs(r[:, 4] - seed004.NU["nu0"]), "s-", color="C0", label=r"$|\nu_0 - 0.8425|$")
+        ax.plot(r[:, 0], np.abs(r[:, 4] - nu0), "s-", color="C0", label=rf"$|\nu_0 - {nu0:g}|$")
         ax.plot(r[:, 0], r[:, 5], "s:", color="C0", mfc="none", label=r"std. error of $\nu_0$")
         for t, i_min in zip(r[:, 0], r[:, 1]):
             ax.annotate(f"{i_min:.2g}", (t, 0), textcoords="offset points", xytext=(0, 3), fontsize=5, ha="center",

@@ -227,5 +227,7 @@ def stability(probes, cfg, out):
 
 
 def cost_accuracy(table, perf, extrapolation, out):
-    """S2b's cost per I point and the error of μ₀, ν₀ against CPU time (:func:`micromacro.figures.s2.cost_accuracy`)."""
-    s2.cost_accuracy(table, perf, extrapolation, out, scene="S2b (pentagons)")
+    """S2b's cost per I point and the distance of μ₀, ν₀ to the paper's pentagon values (0.180, 0.854) against
+    CPU time (:func:`micromacro.figures.s2.cost_accuracy`)."""
+    s2.cost_accuracy(table, perf, extrapolation, out, scene="S2b (pentagons)", mu0=seed004.PENTAGON_MU["mu0"],
+                     nu0=seed004.PENTAGON_NU["nu0"])
