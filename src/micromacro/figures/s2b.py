@@ -190,7 +190,7 @@ def fig13_partial_friction(table, out):
     s2._log_i(ax)
     ax.set_ylabel("friction coefficient")
     ax.legend(fontsize=6)
-    ax.set_title("S2b partial frictions of pentagons (seed 004 fig. 13, eq. 16)", fontsize=8)
+    ax.set_title("S2b partial frictions (seed 004 fig. 13, eq. 16)", fontsize=8)
     save(fig, out)
 
 
