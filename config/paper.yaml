@@ -142,7 +142,7 @@ polygon_shear:            # scene S2b as published (seed 004, pentagons): 15 000
     steady_from: 0.4
     blocks: 10
   width: 200              # L = 200 d
-  height: 90              # H/d: ~15 000 pentagons (area 0.76 of their circumscribed disks) in 200 d x (H + 3 d)
+  height: 52              # H/d: 14 940 pentagons (each 0.76 of its circumscribed disk) in 200 d x (H + 3 d) at nu = 0.84
   wall_thickness: 3
   pressure: 50.0
   compression:

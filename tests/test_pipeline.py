@@ -62,6 +62,10 @@ def test_smoke_chain_builds_every_stage(smoke_twice):
             "fits/inertial_shear/steady.csv", "fits/inertial_shear/fits.json", "tables/s2_vs_paper.csv",
             "tables/s2_table1_angles.csv", "figures/s2_fig04_mu_I.png", "figures/s2_stability.png",
             "fits/inertial_shear/polar.json", "fits/inertial_shear/extrapolation.json"} <= names
+    assert {"packings/polygon_shear.h5", "packings/polygon_shear_rcp.json", "runs/polygon_shear/I0.02.h5",
+            "runs/polygon_shear/probes/k3000_n25_e0.05.json", "fits/polygon_shear/steady.csv",
+            "fits/polygon_shear/polar.json", "tables/s2b_vs_paper.csv", "tables/s2b_table1_angles.csv",
+            "figures/s2b_fig04_mu_I.png", "figures/s2b_fig15_clusters.png", "figures/s2b_stability.png"} <= names
     probe = Path(smoke_twice[0]) / "results" / "runs" / "inertial_shear" / "probes" / "k1000_n2_e0.05.json"
     refused = json.loads(probe.read_text())
     assert refused["status"] == "refused"  # n_c = 2: dt = t_c/2, a result, not a crash
