@@ -231,3 +231,48 @@ def cost_accuracy(table, perf, extrapolation, out):
     CPU time (:func:`micromacro.figures.s2.cost_accuracy`)."""
     s2.cost_accuracy(table, perf, extrapolation, out, scene="S2b (pentagons)", mu0=seed004.PENTAGON_MU["mu0"],
                      nu0=seed004.PENTAGON_NU["nu0"])
+
+
+def _draw_clusters(ax, snap):
+    """Pentagons (walls yellow, grains in no cluster grey, each side–side cluster in a colour of its own) and
+    their side–side bonds as red segments joining the centres (fig. 14)."""
+    from matplotlib.collections import LineCollection, PolyCollection
+
+    from ..dem.shapes import vertices
+    from ..scenes.inertial_shear.analysis import side_side_clusters
+
+    free = snap.group < 0
+    cl = side_side_clusters(snap)
+    label = np.full(snap.n, -1)
+    label[free] = cl["label"]
+    palette = ("#2ca02c", "#ff7f0e", "#9467bd", "#c41e3a")
+    colours = [("#e8d44d" if g >= 0 else "0.75" if k < 0 else palette[k % len(palette)])
+               for g, k in zip(snap.group, label)]
+    ax.add_collection(PolyCollection(vertices(snap.x, snap.extra["theta"], snap.radius, int(snap.extra["sides"])),
+                                     facecolors=colours, edgecolors="none"))
+    c = snap.contacts
+    j = np.maximum(c.j, 0)
+    bond = (label[c.i] >= 0) & (c.j >= 0) & (label[j] == label[c.i]) & free[j]
+    xi = snap.x[c.i[bond]]
+    ax.add_collection(LineCollection(np.stack([xi, xi + c.branch[bond]], 1), linewidths=0.8, colors="r"))
+    ax.set_xlim(snap.box_lo[0], snap.box_hi[0])
+    ax.set_ylim(snap.x[:, 1].min() - snap.radius.max(), snap.x[:, 1].max() + snap.radius.max())
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    return cl
+
+
+def fig14_clusters(runs, out):
+    """Clusters of side–side contacts in the last snapshot of the runs at the smallest and the largest nominal
+    I (fig. 14): disjoint clusters in different colours, side–side bonds in red."""
+    from ..io import runfile
+
+    paths = sorted(runs, key=s2._nominal)
+    fig, axes = new_figure(1, 2, width=3.0, height=3.4)
+    for ax, path in zip(axes[0], (paths[0], paths[-1])):
+        cl = _draw_clusters(ax, runfile.read_last_snapshot(path))
+        ax.set_title(f"nominal $I$ = {s2._nominal(path):g}: $X_c$ = {cl['X_c']:.2f}, "
+                     f"$\\langle N_p\\rangle_n$ = {cl['size_n']:.1f}", fontsize=6)
+    s2._title(fig, "S2b clusters of side–side contacts (seed 004 fig. 14): walls yellow, bonds red")
+    save(fig, out)

@@ -45,6 +45,8 @@ def declare(config):
         fig("s2b_fig11_anisotropy", "fig11_anisotropy", {**table_only, **disks}),
         fig("s2b_fig12_side_side", "fig12_side_side", table_only),
         fig("s2b_fig13_partial_friction", "fig13_partial_friction", table_only),
+        fig("s2b_fig14_clusters", "fig14_clusters",
+            {"runs": [f"results/runs/{NAME}/{r.name}.h5" for r in runs(config[NAME])]}),
         fig("s2b_fig15_clusters", "fig15_clusters", table_only),
         fig("s2b_cost_accuracy", "cost_accuracy",
             {**table_only, "perf": [f"results/runs/{NAME}/{r.name}.perf.json" for r in runs(config[NAME])],
