@@ -2,7 +2,9 @@
 
 Physics in :mod:`.scene` (units, RCP and packing protocols, the shear run, its samples), analyses in
 :mod:`.analysis`, the stage functions in :mod:`.stages`, the paper's numbers in
-:mod:`micromacro.papers.seed004`, figures in :mod:`micromacro.figures.s2`.
+:mod:`micromacro.papers.seed004`, figures in :mod:`micromacro.figures.s2`. Scene S2b (pentagons,
+:mod:`micromacro.scenes.polygon_shear`) declares itself from the same pieces: :data:`KEYS`, :func:`runs`,
+:func:`checker`, :func:`cell_stages` and the hooks, with ``grains.shape: pentagon`` in its section.
 """
 from ...analysis.fitting import Fit
 from ..base import Run, Scene, Stage, figure, table
