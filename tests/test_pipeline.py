@@ -66,6 +66,10 @@ def test_smoke_chain_builds_every_stage(smoke_twice):
             "fields/split_bottom/main.h5", "fits/split_bottom/steady.csv", "fits/split_bottom/band.json",
             "fits/split_bottom/kernels.json", "tables/s3_vs_paper.csv", "tables/s3_checks.csv",
             "figures/s3_fig2_strain_rate.png", "figures/s3_fig5_shear_path.png", "figures/s3_band.png"} <= names
+    assert {"packings/polygon_shear.h5", "packings/polygon_shear_rcp.json", "runs/polygon_shear/I0.02.h5",
+            "runs/polygon_shear/probes/k3000_n25_e0.05.json", "fits/polygon_shear/steady.csv",
+            "fits/polygon_shear/polar.json", "tables/s2b_vs_paper.csv", "tables/s2b_table1_angles.csv",
+            "figures/s2b_fig04_mu_I.png", "figures/s2b_fig15_clusters.png", "figures/s2b_stability.png"} <= names
     probe = Path(smoke_twice[0]) / "results" / "runs" / "inertial_shear" / "probes" / "k1000_n2_e0.05.json"
     refused = json.loads(probe.read_text())
     assert refused["status"] == "refused"  # n_c = 2: dt = t_c/2, a result, not a crash
@@ -184,7 +188,7 @@ def test_default_study_plans_every_stage(tmp_path):
     for rule in ("packing", "run", "fields", "steady", "s1_fig13_mu_I", "s1_vs_paper", "all", "inertial_shear_rcp",
                  "inertial_shear_probe", "inertial_shear_rigid", "s2_vs_paper", "s2_fig04_mu_I", "s2_stability"):
         assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
-    assert out.count("rule packing:") == 3 and out.count("rule steady:") == 4  # S1, S2, S3, the rheometer
+    assert out.count("rule packing:") == 4 and out.count("rule steady:") == 5  # S1, S2, S2b, S3, the rheometer
     # the rheometer's two materials and two probe box sizes, S3's wedge probe
     assert out.count("rule packing_named:") == 5
     config = load(ROOT / "config" / "config.yaml")
@@ -195,7 +199,9 @@ def test_default_study_plans_every_stage(tmp_path):
     assert len(rheometer) == 18 + 8 + 4  # S2's grains 3 x 6, S1's 2 x 4, four probes
     split_bottom = SCENES["split_bottom"].runs(config["split_bottom"])
     assert len(split_bottom) == 3  # the main run, twice its rate, twice its rate in a wedge twice as wide
-    assert out.count("rule run:") == runs + len(rheometer) + len(split_bottom)
+    polygons = SCENES["polygon_shear"].runs(config["polygon_shear"])
+    assert len(polygons) == 6 + 2  # S2b: 6 from the packing, 2 continued
+    assert out.count("rule run:") == runs + len(rheometer) + len(split_bottom) + len(polygons)
 
 
 def test_one_target_plans_only_what_it_needs(tmp_path):

@@ -229,10 +229,10 @@ def fig07_connectivity(table, out):
     save(fig, out)
 
 
-def fig09_polar(polar, out):
+def fig09_polar(polar, out, title="S2 contact and force anisotropy (seed 004 fig. 9, eq. 12)"):
     """Polar diagrams of P(θ) and f_n(θ)/⟨f_n⟩ at the smallest and largest I with their eq. 12 fits (fig. 9),
     from the polar record (contacts pooled over each run's steady window, the fits done by the
-    ``inertial_shear_polar`` stage)."""
+    ``inertial_shear_polar`` stage, or S2b's ``polygon_shear_polar``)."""
     records = read_json(polar)["runs"]
     fig, axes = new_figure(1, 2, width=3.0, height=3.0, subplot_kw={"projection": "polar"})
     theta_fine = np.linspace(0, 2 * np.pi, 361)
@@ -254,7 +254,7 @@ def fig09_polar(polar, out):
     for ax in axes[0]:
         ax.legend(fontsize=5, loc="lower left", bbox_to_anchor=(-0.15, -0.3))
         ax.tick_params(labelsize=6)
-    _title(fig, "S2 contact and force anisotropy (seed 004 fig. 9, eq. 12)")
+    _title(fig, title)
     save(fig, out)
 
 
@@ -306,7 +306,7 @@ def fig11_anisotropy(table, out):
     save(fig, out)
 
 
-def cost_accuracy(table, perf, extrapolation, out):
+def cost_accuracy(table, perf, extrapolation, out, scene="S2", mu0=seed004.MU["mu0"], nu0=seed004.NU["nu0"]):
     """Cost of each I point and the error of μ₀ and ν₀ against the total CPU time, adding lower-I points.
 
     CPU time = wall time × threads from each run's ``.perf.json`` (measured,
@@ -314,7 +314,8 @@ def cost_accuracy(table, perf, extrapolation, out):
     Points are added from the largest I down; each cumulative set's fits of
     eqs. 10–11 (at least three points; the ``inertial_shear_extrapolation`` stage) are drawn on log axes: the fits'
     standard errors (open markers) and the distances to seed 004's
-    μ₀ = 0.100 and ν₀ = 0.8425 (filled); dashed: the bounds 0.01 and 0.005.
+    μ₀ = 0.100 and ν₀ = 0.8425 (filled; ``mu0``, ``nu0``: the paper's values for another scene's grains,
+    named with it in the title by ``scene``); dashed: the bounds 0.01 and 0.005.
     """
     table = pd.read_csv(table).sort_values("I_nominal", ascending=False)
     cpu = {}
@@ -333,9 +334,9 @@ def cost_accuracy(table, perf, extrapolation, out):
     rows = [(total[s["n_points"] - 1], s["I_min"], s["mu0"], s["mu0_err"], s["nu0"], s["nu0_err"]) for s in sets]
     if rows:
         r = np.array(rows, dtype=float)
-        ax.plot(r[:, 0], np.abs(r[:, 2] - seed004.MU["mu0"]), "o-", color="C3", label=r"$|\mu_0 - 0.100|$")
+        ax.plot(r[:, 0], np.abs(r[:, 2] - mu0), "o-", color="C3", label=rf"$|\mu_0 - {mu0:.3f}|$")
         ax.plot(r[:, 0], r[:, 3], "o:", color="C3", mfc="none", label=r"std. error of $\mu_0$")
-        ax.plot(r[:, 0], np.abs(r[:, 4] - seed004.NU["nu0"]), "s-", color="C0", label=r"$|\nu_0 - 0.8425|$")
+        ax.plot(r[:, 0], np.abs(r[:, 4] - nu0), "s-", color="C0", label=rf"$|\nu_0 - {nu0:g}|$")
         ax.plot(r[:, 0], r[:, 5], "s:", color="C0", mfc="none", label=r"std. error of $\nu_0$")
         for t, i_min in zip(r[:, 0], r[:, 1]):
             ax.annotate(f"{i_min:.2g}", (t, 0), textcoords="offset points", xytext=(0, 3), fontsize=5, ha="center",
@@ -348,16 +349,16 @@ def cost_accuracy(table, perf, extrapolation, out):
     ax.set_xlabel("total CPU time (s), lowest $I$ annotated")
     ax.set_ylabel("error of the extrapolation")
     ax.legend(fontsize=6)
-    _title(fig, "S2 cost and accuracy")
+    _title(fig, f"{scene} cost and accuracy")
     save(fig, out)
 
 
-def stability(probes, cfg, out):
+def stability(probes, cfg, out, scene="S2"):
     """Probe results (μ, ν, z*) against κ, dt/t_c and e at a fixed I; refused runs marked ✕ at their value.
 
     ``cfg`` names the reference (the study's ``kappa``, ``n_c``, ``restitution``); each panel
     varies one of them, the others at the reference. Shaded: the reference
-    run's μ ± 2 standard errors (drift = a point outside it).
+    run's μ ± 2 standard errors (drift = a point outside it). ``scene``: its name in the title.
     """
     from ..scenes.inertial_shear import reference as study_reference
 
@@ -391,5 +392,5 @@ def stability(probes, cfg, out):
             if row == 0 and any(p["status"] != "ok" for p in group):
                 ax.legend(fontsize=6)
     i_probe = probes[0]["inertial_number"] if probes else float("nan")
-    _title(fig, f"S2 stability probes at nominal I = {i_probe:g}: one parameter varied, shaded = reference ± 2σ")
+    _title(fig, f"{scene} stability probes at nominal I = {i_probe:g}: one parameter varied, shaded = reference ± 2σ")
     save(fig, out)
