@@ -9,12 +9,12 @@ Guesses use the data only (never the papers' values): linear parameters come
 from least squares, nonlinear ones from a scan over a grid spanned by the data
 (variable projection), so they are deterministic and need no starting point.
 """
+import functools
 import inspect
 import itertools
 from dataclasses import dataclass, field
 from typing import Callable, Mapping
 
-import lmfit
 import numpy as np
 
 from micromacro.fits import laws
@@ -72,38 +72,53 @@ class Law:
 
     def model(self):
         """A fresh :class:`LawModel` of this law."""
-        return LawModel(self)
+        return _law_model_class()(self)
 
 
-class LawModel(lmfit.Model):
-    """``lmfit.Model`` of a :class:`Law`: its bounds as hints and a data-driven ``guess``."""
+@functools.cache
+def _law_model_class():
+    """:class:`LawModel`, defined on first use: it subclasses ``lmfit.Model``, and importing lmfit costs 0.7 s,
+    which every figure job that only reads a law's formula would pay."""
+    import lmfit
 
-    def __init__(self, law, **kws):
-        self.law = law
-        super().__init__(law.func, independent_vars=list(law.x), name=law.name, **kws)
-        for name in law.params:
-            lo, hi = law.bounds[name]
-            self.set_param_hint(name, min=lo, max=hi)
+    class LawModel(lmfit.Model):
+        """``lmfit.Model`` of a :class:`Law`: its bounds as hints and a data-driven ``guess``."""
 
-    def guess(self, data, x, **fixed):
-        """Initial parameters from the data.
+        def __init__(self, law, **kws):
+            self.law = law
+            super().__init__(law.func, independent_vars=list(law.x), name=law.name, **kws)
+            for name in law.params:
+                lo, hi = law.bounds[name]
+                self.set_param_hint(name, min=lo, max=hi)
 
-        Parameters
-        ----------
-        data : array_like, shape (n,)
-            Dependent variable.
-        x : array_like, shape (n,), or sequence of such (one per independent variable)
-            Independent variable(s), in the order of ``law.x``.
-        **fixed : float
-            Known parameter values; they are used as given and inform the others.
-        """
-        xs = [np.asarray(x, dtype=float)] if len(self.law.x) == 1 else [np.asarray(c, dtype=float) for c in x]
-        values = self.law.guess(np.asarray(data, dtype=float), *xs, **fixed)
-        params = self.make_params()
-        for name, value in zip(self.law.params, values):
-            par = params[name]
-            par.value = fixed[name] if name in fixed else _inside(value, par.min, par.max)
-        return params
+        def guess(self, data, x, **fixed):
+            """Initial parameters from the data.
+
+            Parameters
+            ----------
+            data : array_like, shape (n,)
+                Dependent variable.
+            x : array_like, shape (n,), or sequence of such (one per independent variable)
+                Independent variable(s), in the order of ``law.x``.
+            **fixed : float
+                Known parameter values; they are used as given and inform the others.
+            """
+            xs = [np.asarray(x, dtype=float)] if len(self.law.x) == 1 else [np.asarray(c, dtype=float) for c in x]
+            values = self.law.guess(np.asarray(data, dtype=float), *xs, **fixed)
+            params = self.make_params()
+            for name, value in zip(self.law.params, values):
+                par = params[name]
+                par.value = fixed[name] if name in fixed else _inside(value, par.min, par.max)
+            return params
+
+    return LawModel
+
+
+def __getattr__(name):
+    """``LawModel`` (module attribute, built on first access: :func:`_law_model_class`)."""
+    if name == "LawModel":
+        return _law_model_class()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def _inside(value, lo, hi):

@@ -12,7 +12,6 @@ import re
 from dataclasses import dataclass, field
 from typing import Mapping, NamedTuple, Optional
 
-import lmfit
 import numpy as np
 
 import micromacro
@@ -116,6 +115,8 @@ def _parameters(law, sets, names, fixed):
 
     A shared parameter starts at the median of the datasets' guesses.
     """
+    import lmfit  # here, not at the top: importing lmfit costs 0.7 s, which every figure job would pay
+
     model = law.model()
     guesses = []
     for k, s in enumerate(sets):
@@ -154,6 +155,8 @@ def fit_joint(law, datasets, shared=(), fix=None):
     -------
     FitReport
     """
+    import lmfit
+
     law = get_law(law)
     sets = [_prepare(law, d, k) for k, d in enumerate(datasets)]
     if not sets:
@@ -310,6 +313,8 @@ class FitReport:
 
     def to_dict(self):
         """The report as a JSON-ready dict (see the package README for the keys)."""
+        import lmfit
+
         res, free, why, stderr = self.result, self.free, self.why, self.stderr
         return {
             "model": self.law.name,

@@ -6,13 +6,7 @@ snapshots, and its fit by seed 001's erf law ½[1 + erf((r − R_c)/W)] (``erf_b
 """
 import numpy as np
 
-
-def fit(law, x, y, yerr=None, fix=None):
-    """:func:`micromacro.fits.report.fit`, imported on first use (lmfit costs a figure job 0.7 s to import, and
-    the figures use this module's field analyses, not its fits)."""
-    from ...fits.report import fit as fit_law
-
-    return fit_law(law, x, y, yerr, fix=fix)
+from ...fits.report import fit
 
 
 def azimuthal_velocity(snap):
