@@ -21,6 +21,25 @@ def section(inner_radius=0.06, filling_height=0.012, wedge_angle=None, mu=0.0):
             "packing": {"solid_fraction": 0.65, "loose_fraction": 0.35, **PACKING}}
 
 
+def band_snapshot(scene, rng, n, rc, w, height, noise=0.0, still_below=-np.inf):
+    """A snapshot of ``n`` free grains at random in the wedge's ring between 0.04 and 0.11 m, below ``height``
+    (m), on seed 001's band v_φ = r Ω ½[1 + erf((r − R_c(z))/W(z))] (``rc``, ``w``: functions of z, m), times
+    1 + ``noise`` N(0, 1) where noise is given, at rest below ``still_below`` (m)."""
+    from micromacro.fits.laws import erf_band
+    from micromacro.io.snapshot import Contacts, Snapshot
+
+    rho, phi = np.sqrt(rng.uniform(0.04**2, 0.11**2, n)), rng.uniform(0.0, scene.wedge_angle, n)
+    z = rng.uniform(0.0, height, n)
+    vphi = rho * scene.omega * erf_band(rho, rc(z), w(z))
+    if noise:
+        vphi = vphi * (1 + noise * rng.normal(size=n))
+    vphi[z < still_below] = 0.0
+    x = np.column_stack((rho * np.cos(phi), rho * np.sin(phi), z))
+    v = np.column_stack((-vphi * np.sin(phi), vphi * np.cos(phi), np.zeros(n)))
+    return Snapshot(0.0, x, v, np.zeros((n, 0)), np.full(n, 1e-3), np.ones(n), np.full(n, -1, np.int32),
+                    Contacts.empty(3), np.zeros(3), np.ones(3), np.zeros(3, bool))
+
+
 @pytest.fixture(scope="module")
 def packed():
     scene = sc.SplitBottom.from_config(section())
@@ -148,23 +167,13 @@ def test_size_law_moments_of_spheres():
 def test_surface_profile_and_band_fit_recover_a_known_band():
     """Grains on the erf law v_φ = r Ω ½[1 + erf((r − R_c)/W)] (R_c = 0.07 m, W = 0.008 m) with 5 % noise in
     four snapshots: the surface profile (grains above H − 2d only) and its fit give R_c and W within 2 %."""
-    from micromacro.fits.laws import erf_band
-    from micromacro.io.snapshot import Contacts, Snapshot
     from micromacro.scenes.split_bottom import analysis as an
 
     scene = sc.SplitBottom.from_config(section(inner_radius=0.04, filling_height=0.04))
     rng = np.random.default_rng(5)
-    snaps = []
-    for _ in range(4):
-        n = 4000
-        rho, phi = np.sqrt(rng.uniform(0.04**2, 0.11**2, n)), rng.uniform(0.0, scene.wedge_angle, n)
-        z = rng.uniform(0.0, 0.04, n)
-        x = np.column_stack((rho * np.cos(phi), rho * np.sin(phi), z))
-        vphi = rho * scene.omega * erf_band(rho, 0.07, 0.008) * (1 + 0.05 * rng.normal(size=n))
-        vphi[z < 0.04 - 2 * scene.d] = 0.0  # below the surface layer: ignored
-        v = np.column_stack((-vphi * np.sin(phi), vphi * np.cos(phi), np.zeros(n)))
-        snaps.append(Snapshot(0.0, x, v, np.zeros((n, 0)), np.full(n, 1e-3), np.ones(n), np.full(n, -1, np.int32),
-                              Contacts.empty(3), np.zeros(3), np.ones(3), np.zeros(3, bool)))
+    # below the surface layer at rest: ignored by the surface profile
+    snaps = [band_snapshot(scene, rng, 4000, lambda z: 0.07, lambda z: 0.008, 0.04, noise=0.05,
+                           still_below=0.04 - 2 * scene.d) for _ in range(4)]
     prof = an.surface_profile(snaps, scene, 0.04, 2 * scene.d, 0.0025)
     band, report = an.band_fit(prof)
     assert report.reliable
@@ -178,22 +187,12 @@ def test_band_by_height_recovers_a_band_that_moves_inwards_and_widens():
     snapshots, coarse-grained on (r, z) (Gaussian, w = d/2) and time-averaged: the fit at each height gives
     R_c(z) within 1.5 mm and W(z) within 20 % (the kernel widens the band by ~w)."""
     from micromacro import cg
-    from micromacro.fits.laws import erf_band
-    from micromacro.io.snapshot import Contacts, Snapshot
     from micromacro.scenes.split_bottom import analysis as an
 
     scene = sc.SplitBottom.from_config(section(inner_radius=0.04, filling_height=0.04))
     rng = np.random.default_rng(2)
-    snaps = []
-    for _ in range(2):
-        n = 8000
-        rho, phi = np.sqrt(rng.uniform(0.04**2, 0.11**2, n)), rng.uniform(0.0, scene.wedge_angle, n)
-        z = rng.uniform(0.0, 0.04, n)
-        vphi = rho * scene.omega * erf_band(rho, 0.085 - 0.3 * z, 0.005 + 0.3 * z)
-        x = np.column_stack((rho * np.cos(phi), rho * np.sin(phi), z))
-        v = np.column_stack((-vphi * np.sin(phi), vphi * np.cos(phi), np.zeros(n)))
-        snaps.append(Snapshot(0.0, x, v, np.zeros((n, 0)), np.full(n, 1e-3), np.ones(n), np.full(n, -1, np.int32),
-                              Contacts.empty(3), np.zeros(3), np.ones(3), np.zeros(3, bool)))
+    snaps = [band_snapshot(scene, rng, 8000, lambda z: 0.085 - 0.3 * z, lambda z: 0.005 + 0.3 * z, 0.04)
+             for _ in range(2)]
     r, zs = np.arange(0.045, 0.106, 0.0025), np.arange(0.005, 0.036, 0.005)
     fields = cg.time_average([cg.axisymmetric(s, r, zs, width=0.5 * scene.d, wedge=scene.wedge_angle) for s in snaps])
     rows = an.band_by_height(fields, scene)

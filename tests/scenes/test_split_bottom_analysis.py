@@ -9,7 +9,7 @@ from micromacro.cg.fields import Fields, complete
 from micromacro.scenes.split_bottom import analysis as an
 from micromacro.scenes.split_bottom import scene as sc
 
-from .test_split_bottom import section
+from .test_split_bottom import band_snapshot, section
 
 
 class _Cell:
@@ -55,7 +55,7 @@ def test_band_cells_follow_the_band_and_leave_out_light_cells():
     f = _fields(stress, r, z)
     rows = [{"z": 0.005, "Rc": 0.08, "W": 0.006, "reliable": True}, {"z": 0.01, "Rc": 0.07, "W": 0.011, "reliable": False},
             {"z": 0.02, "Rc": 0.07, "W": 0.02, "reliable": True}]
-    mask = an.band_cells(f, rows, 100.0, _Cell)
+    mask = an.band_cells(f, rows, an.cell_analysis(f, _Cell)["p"], 100.0)
     np.testing.assert_array_equal(np.nonzero(mask[:, 0])[0], np.nonzero(np.abs(r - 0.08) <= 0.006)[0])
     assert not mask[:, 1].any()  # an unreliable fit at that height
     assert not mask[:, 2].any()  # p = 50 Pa < 100 Pa
@@ -106,19 +106,8 @@ def test_kernel_correction_recovers_the_width_and_the_gaussian_slope():
 def test_kernel_correction_on_coarse_grained_grains_moves_the_width_towards_the_truth():
     """Grains on an erf band of W = 6 mm coarse-grained at w = d/2 and d: the band's fitted W grows with w,
     the slope c is near 2 and the corrected W₀ is closer to 6 mm than either kernel's raw W."""
-    from micromacro.fits.laws import erf_band
-    from micromacro.io.snapshot import Contacts, Snapshot
-
     scene = sc.SplitBottom.from_config(section(inner_radius=0.04, filling_height=0.04))
-    rng = np.random.default_rng(9)
-    n = 12000
-    rho, phi = np.sqrt(rng.uniform(0.04**2, 0.11**2, n)), rng.uniform(0.0, scene.wedge_angle, n)
-    zs = rng.uniform(0.0, 0.02, n)
-    vphi = rho * scene.omega * erf_band(rho, 0.075, 0.006)
-    x = np.column_stack((rho * np.cos(phi), rho * np.sin(phi), zs))
-    v = np.column_stack((-vphi * np.sin(phi), vphi * np.cos(phi), np.zeros(n)))
-    snap = Snapshot(0.0, x, v, np.zeros((n, 0)), np.full(n, 1e-3), np.ones(n), np.full(n, -1, np.int32),
-                    Contacts.empty(3), np.zeros(3), np.ones(3), np.zeros(3, bool))
+    snap = band_snapshot(scene, np.random.default_rng(9), 12000, lambda z: 0.075, lambda z: 0.006, 0.02)
     r, z = np.arange(0.045, 0.106, 0.0025), np.array([0.01])
     studies = []
     for w in (0.5, 1.0, 2.0):

@@ -11,7 +11,7 @@ from ..io.artifact import read_json
 from ..pipeline.common import read_fields
 from ..scenes.split_bottom import MAIN
 from ..scenes.split_bottom import analysis as an
-from .style import new_figure, save
+from .style import fit_label, new_figure, save
 
 
 class _Scene:
@@ -99,7 +99,7 @@ def field_maps(fields, band, out):
 def _loaded(f, entry, scene):
     """The cells' analysis, the band's cells and every cell at p ≥ the analyses' least pressure."""
     cells = an.cell_analysis(f, scene)
-    mask = an.band_cells(f, entry["heights"], entry["min_pressure"], scene)
+    mask = an.band_cells(f, entry["heights"], cells["p"], entry["min_pressure"])
     return cells, mask, _inside(f, entry) & (cells["p"] >= entry["min_pressure"])
 
 
@@ -135,9 +135,10 @@ def stress_against_pressure(fields, band, table, out):
 
 
 def anisotropy_against_shear_path(fields, band, table, out):
-    """Seed 001 fig. 5: |τ|/p and s_D = σ_D/p of every cell with p ≥ 100 Pa (the analyses' least) against the shear path
-    l_γ = Δt γ̇; the envelope (a low quantile per bin of l_γ) with the lower bound μ_macro[1 − exp(−l_γ^α)]
-    fitted to it (α free: solid; α = 1: dashed), and eq. 8 fitted to every cell (dotted)."""
+    """Seed 001 fig. 5: |τ|/p and s_D = σ_D/p of every cell with p ≥ 100 Pa (the analyses' least) against the
+    shear path l_γ = Δt γ̇; the envelope (a low quantile per bin of l_γ) with the lower bound
+    μ_macro[1 − exp(−l_γ^α)] fitted to it (α free: solid; α = 1: dashed), and eq. 8 fitted to every cell
+    (dotted)."""
     from ..fits.laws import stretched_exp
 
     f, entry, scene, row = _main(fields, band, table)
@@ -146,7 +147,8 @@ def anisotropy_against_shear_path(fields, band, table, out):
     fig, axes = new_figure(1, 2, width=3.4, height=2.8)
     for ax, key, label in ((axes[0, 0], "tau", r"$|\tau|/p$"), (axes[0, 1], "s_D", r"$s_D = \sigma_D/p$")):
         values = cells[key] / cells["p"] if key == "tau" else cells[key]
-        ax.plot(l[loaded], values[loaded], ".", color="C0", ms=2, alpha=0.6, label=f"cells, $p \\geq$ {entry['min_pressure']:g} Pa")
+        ax.plot(l[loaded], values[loaded], ".", color="C0", ms=2, alpha=0.6,
+                label=f"cells, $p \\geq$ {entry['min_pressure']:g} Pa")
         ax.axhline(row["mu_macro"], color="k", lw=0.8)
         ax.set_xscale("log")
         ax.set_xlabel(r"shear path $l_\gamma = \Delta t\,\dot\gamma$")
@@ -157,12 +159,12 @@ def anisotropy_against_shear_path(fields, band, table, out):
     grid = np.geomspace(max(np.nanmin(l[loaded]), 1e-4), np.nanmax(l[loaded]), 200)
     fits = entry["fits"]
     ax.plot(grid, stretched_exp(grid, row["mu_macro"], 0.0, 1.0), "r--", lw=1, label=r"$\alpha$ = 1")
-    for key, style, text in (("envelope", "-", r"$\alpha$ = {alpha:.2f}"), ("relaxation", ":", r"eq. 8, $\alpha$ = {alpha:.2f}")):
+    for key, style, text in (("envelope", "-", r"$\alpha$ = {alpha:.2f}"),
+                             ("relaxation", ":", r"eq. 8, $\alpha$ = {alpha:.2f}")):
         if key not in fits:
             continue
         values = {k: v["value"] for k, v in fits[key]["params"].items()}
-        ax.plot(grid, stretched_exp(grid, **values), "r" + style, lw=1,
-                label=text.format(**values) + ("" if fits[key]["reliable"] else " (UNRELIABLE)"))
+        ax.plot(grid, stretched_exp(grid, **values), "r" + style, lw=1, label=fit_label(fits[key], text))
     ax.legend(fontsize=5)
     save(fig, out)
 

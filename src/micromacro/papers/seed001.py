@@ -17,23 +17,21 @@ ALPHA = 0.5
 BOUNDS = {"mu_macro": 0.02, "alpha": 0.15, "sigmaD_over_tau": 0.1, "Rc_fraction": 0.1}
 #: The checks' bounds, fixed with them: the torques on the still and the moving parts balance to 2 % of the
 #: still one's, the coarse-grained torque through r = R_s (a narrow kernel at the slit) matches it to 5 %, the
-#: walls carry the free grains' weight to 1 %; over the window R_c moves by less than the comparison's bound (1.3 mm at the default H), W
-#: by less than 10 % and the torque by less than 5 %.
+#: walls carry the free grains' weight to 1 %; over the window R_c moves by less than the comparison's bound
+#: (1.3 mm at the default H), W by less than 10 % and the torque by less than 5 %.
 CHECKS = {"torque_balance": 0.02, "torque_cg": 0.05, "load": 0.01, "W_drift": 0.1, "torque_drift": 0.05}
 
 
-def _main(table):
-    import pandas as pd
-
-    frame = pd.read_csv(table)
-    return frame, frame[frame["run"] == "main"].iloc[0]
-
-
-def s3_vs_paper(table, kernels, cfg=None):
+def s3_vs_paper(table, cfg=None):
     """``s3_vs_paper.csv``: the main run's μ_macro, σ_D/|τ|, α (the envelope fit, eq. 6) and surface R_c
     against the 5/2 law of its own H (bound 10 % of R_s − R_c(law)); the surface W against the paper scale's
     own run is not judged until that run exists (no bound)."""
-    _, row = _main(table)
+    import pandas as pd
+
+    from ..scenes.split_bottom import MAIN
+
+    frame = pd.read_csv(table)
+    row = frame[frame["run"] == MAIN].iloc[0]
     rc_bound = BOUNDS["Rc_fraction"] * (row["slit_radius"] - row["Rc_law"])
     rows = [
         comparison_row("mu_macro in the band (fig. 3)", MU_MACRO, row["mu_macro"], row["mu_macro_err"],

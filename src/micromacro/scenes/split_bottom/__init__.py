@@ -82,7 +82,7 @@ def declare(config):
         fig("s3_band", "band_by_height", {**band, **kernels, **steady}),
         fig("s3_kernel_width", "kernel_width", kernels),
         fig("s3_cost_accuracy", "cost_accuracy", {**band, **steady, **perf}),
-        table("s3_vs_paper", "micromacro.papers.seed001:s3_vs_paper", {**steady, **kernels}, CATEGORY),
+        table("s3_vs_paper", "micromacro.papers.seed001:s3_vs_paper", steady, CATEGORY),
         table("s3_checks", "micromacro.papers.seed001:s3_checks", steady, CATEGORY),
     ]
 

@@ -146,23 +146,24 @@ def fabric_deviator(fabric):
     return np.sqrt(1.5 * np.sum(dev * dev, axis=(-2, -1)))
 
 
-def band_cells(fields, rows, min_pressure, scene):
+def band_cells(fields, rows, pressure, min_pressure):
     """Mask [gr, gz] of the cells inside the band, |r − R_c(z)| ≤ W(z) at the heights of reliable ``rows``
-    (:func:`band_by_height`), with pressure p ≥ ``min_pressure`` (Pa; seed 001 leaves out p < 100 Pa)."""
+    (:func:`band_by_height`), with pressure p ≥ ``min_pressure`` (Pa; seed 001 leaves out p < 100 Pa);
+    ``pressure`` [gr, gz] is the cells' p (:func:`cell_analysis`)."""
     r, z = fields.grid["r"], fields.grid["z"]
     mask = np.zeros((r.size, z.size), bool)
     by_z = {row["z"]: row for row in rows if row["reliable"]}
-    p = cell_analysis(fields, scene)["p"]
     for k, zk in enumerate(z):
         row = by_z.get(float(zk))
         if row is not None:
             mask[:, k] = np.abs(r - row["Rc"]) <= row["W"]
-    return mask & (p >= min_pressure)
+    return mask & (pressure >= min_pressure)
 
 
 def macroscopic_friction(fields, mask, scene):
     """μ_macro: the slope of |τ| against p through the origin over the cells of ``mask``, Σ|τ|p/Σp²
-    (seed 001 fig. 3's yield line |τ| = μ_macro p), and σ_D/|τ| there, Σσ_D p/Σ|τ|p (seed 001: σ_D ≳ |τ|)."""
+    (seed 001 fig. 3's yield line |τ| = μ_macro p), and σ_D/|τ| there, Σσ_D p/Σ|τ|p (seed 001:
+    σ_D ≳ |τ|)."""
     cells = cell_analysis(fields, scene)
     p, tau, sd = cells["p"][mask], cells["tau"][mask], cells["sigma_D"][mask]
     return np.array([np.sum(tau * p) / np.sum(p * p), np.sum(sd * p) / np.sum(tau * p)])
@@ -204,9 +205,9 @@ def anisotropy_fits(l, s, mu_macro, opts):
     """Seed 001's relaxation of the anisotropy with the shear path, with μ_macro held at the band's:
     the lower bound s_D ≥ μ_macro[1 − exp(−l_γ^α)] (eq. 6) fitted to the envelope of
     :func:`anisotropy_envelope` (α free; the figure draws α = 1 beside it), and eq. 8 fitted to every cell
-    (s_D⁰ and α free); ``opts``: ``bins_per_decade``, ``quantile``, ``min_points``. Returns ({name: FitReport}, the envelope
-    (l, s_D, error)); a fit with fewer points than two more than its free parameters is left out (too few
-    points to judge it), and so is every fit where μ_macro is not a number."""
+    (s_D⁰ and α free); ``opts``: ``bins_per_decade``, ``quantile``, ``min_points``. Returns
+    ({name: FitReport}, the envelope (l, s_D, error)); a fit with fewer points than two more than its free
+    parameters is left out (too few points to judge it), and so is every fit where μ_macro is not a number."""
     lc, q, qe = anisotropy_envelope(l, s, opts["bins_per_decade"], opts["quantile"], opts["min_points"])
     ok = np.isfinite(l) & np.isfinite(s) & (l > 0)
     reports = {}

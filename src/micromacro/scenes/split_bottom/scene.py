@@ -71,7 +71,8 @@ ROTATING = (MOVING_BOTTOM, OUTER_WALL)
 
 
 def size_law(d, ratio):
-    """Diameters uniform in [d_min, d_max] with mean d and d_max/d_min = ``ratio``: d(1 ± (ratio − 1)/(ratio + 1))."""
+    """Diameters uniform in [d_min, d_max] with mean d and d_max/d_min = ``ratio``:
+    d(1 ± (ratio − 1)/(ratio + 1))."""
     return packing.SizeLaw.polydisperse(d, (ratio - 1.0) / (ratio + 1.0))
 
 

@@ -2,6 +2,7 @@
 (the band per height and through time, the kernel-width study), with the pipeline's signature
 ``(inputs, outputs, params, wildcards, log, threads)``."""
 import dataclasses
+
 import numpy as np
 
 from ...io.atomic import write_json
@@ -18,6 +19,11 @@ def scene_of(cfg, run=None):
     scene = sc.SplitBottom.from_config(cfg, **({"frequency": run["frequency"]} if "frequency" in run else {}))
     factor = run.get("wedge_factor", 1)
     return scene if factor == 1 else dataclasses.replace(scene, wedge_angle=factor * scene.wedge_angle)
+
+
+def scene_of_run(meta):
+    """The cell a run was made in, from its provenance record (its scene keys and its own changes)."""
+    return scene_of(meta["params"]["scene"], meta["params"]["run"])
 
 
 def wedge_packing(factor):
@@ -99,8 +105,7 @@ def coarse_grain(snapshots, cfg, scene, width, logger):
 
 def fields(snapshots, cfg, logger, meta):
     """The run's steady-window fields (:func:`coarse_grain` at the configured kernel width), in its wedge."""
-    return coarse_grain(snapshots, cfg, scene_of(meta["params"]["scene"], meta["params"]["run"]),
-                        cfg["coarse_grain"]["width"], logger)
+    return coarse_grain(snapshots, cfg, scene_of_run(meta), cfg["coarse_grain"]["width"], logger)
 
 
 def _window_series(series, t_from):
@@ -134,9 +139,9 @@ def stress_summary(scene, fields, rows, window, cfg):
     from ...cg import block_error
 
     opts = cfg["analysis"]
-    mask = an.band_cells(fields, rows, opts["min_pressure"], scene)
-    (mu, ratio), (mu_err, ratio_err) = block_error(fields, lambda f: an.macroscopic_friction(f, mask, scene))
     cells = an.cell_analysis(fields, scene)
+    mask = an.band_cells(fields, rows, cells["p"], opts["min_pressure"])
+    (mu, ratio), (mu_err, ratio_err) = block_error(fields, lambda f: an.macroscopic_friction(f, mask, scene))
     loaded = cells["p"] >= opts["min_pressure"]
     l, s = an.shear_path(fields, window)[loaded], cells["s_D"][loaded]
     reports, envelope = an.anisotropy_fits(l, s, mu, opts["anisotropy"])
@@ -167,15 +172,17 @@ def balance_summary(scene, snapshots, series, stats, cfg):
     for name, values in (("torque_still", still), ("torque_moving", moving), ("torque_sum", still + moving),
                          ("load", load / stats["weight"])):
         out[name], out[f"{name}_err"] = block_mean(values, blocks)
-    out["torque_still_drift"], out["torque_still_drift_err"] = an.drift(series["t"], still, np.full(still.size, np.nan))
-    out["torque_cg"], out["torque_cg_err"] = an.slit_torque(snapshots, scene, cfg["analysis"]["torque_width"], blocks)
+    out["torque_still_drift"], out["torque_still_drift_err"] = an.drift(series["t"], still,
+                                                                        np.full(still.size, np.nan))
+    out["torque_cg"], out["torque_cg_err"] = an.slit_torque(snapshots, scene, cfg["analysis"]["torque_width"],
+                                                            blocks)
     return out
 
 
 def steady_row(scene, meta, fields, snapshots, series, t_from, cfg):
     """The steady table's row of one run: the band at the surface, μ_macro, σ_D/|τ|, α, the balances (the
     scalars of :func:`band_summary`, :func:`stress_summary`, :func:`balance_summary`) and its cost."""
-    scene = scene_of(meta["params"]["scene"], meta["params"]["run"])
+    scene = scene_of_run(meta)
     stats = meta["stats"]
     window = snapshots[-1].t - snapshots[0].t
     band = band_summary(scene, fields, snapshots, stats["filling_height"], cfg)
@@ -197,17 +204,6 @@ def steady_row(scene, meta, fields, snapshots, series, t_from, cfg):
     return row
 
 
-def _run_parts(run_path, fields_path, cfg):
-    """The scene, provenance, fields, window snapshots and series of one run."""
-    from ...io import runfile
-    from ...pipeline.common import read_fields, read_provenance
-
-    meta = read_provenance(run_path)
-    fields, t_from = read_fields(fields_path)
-    scene = scene_of(meta["params"]["scene"], meta["params"]["run"])
-    return scene, meta, fields, runfile.read_snapshots(run_path, t_min=t_from), runfile.read_series(run_path), t_from
-
-
 def _band_entry(run_path, fields_path, cfg):
     """One run's entry of ``band.json``: :func:`band_summary` (per height, through the window), the band
     through the whole run (:func:`.analysis.band_record` over blocks of ``coarse_grain.blocks`` snapshots'
@@ -215,24 +211,27 @@ def _band_entry(run_path, fields_path, cfg):
     anisotropy's envelope and fits (:func:`stress_summary`)."""
     from ... import cg
     from ...io import runfile
+    from ...pipeline.common import read_fields, read_provenance
 
-    scene, meta, fields, snapshots, series, t_from = _run_parts(run_path, fields_path, cfg)
-    height, opts = meta["stats"]["filling_height"], cfg["analysis"]
+    meta = read_provenance(run_path)
+    fields, t_from = read_fields(fields_path)
+    scene = scene_of_run(meta)
+    everything = runfile.read_snapshots(run_path)
+    snapshots = [s for s in everything if s.t >= t_from]
+    height, opts, blocks = meta["stats"]["filling_height"], cfg["analysis"], cfg["coarse_grain"]["blocks"]
+    depth = opts["surface_depth"] * scene.d
     window = snapshots[-1].t - snapshots[0].t
     band = band_summary(scene, fields, snapshots, height, cfg)
     stress, fits, envelope = stress_summary(scene, fields, band["heights"], window, cfg)
-    everything = runfile.read_snapshots(run_path)
-    per_block = len(snapshots) / cfg["coarse_grain"]["blocks"]
-    through = an.band_record(everything, scene, height, opts["surface_depth"] * scene.d, opts["surface_dr"],
+    per_block = len(snapshots) / blocks
+    through = an.band_record(everything, scene, height, depth, opts["surface_dr"],
                              max(2, int(round(len(everything) / per_block))))
     sub = []
-    blocks = cfg["coarse_grain"]["blocks"]
     for k in range(1, blocks + 1):
         part = cg.time_average(fields.blocks[:k]) if k > 1 else fields.blocks[0]
         count = int(round(k * per_block))
-        band_k, _ = an.band_fit(an.surface_profile(snapshots[:count], scene, height, opts["surface_depth"] * scene.d,
-                                                   opts["surface_dr"]))
-        mask = an.band_cells(part, band["heights"], opts["min_pressure"], scene)
+        band_k, _ = an.band_fit(an.surface_profile(snapshots[:count], scene, height, depth, opts["surface_dr"]))
+        mask = an.band_cells(part, band["heights"], an.cell_analysis(part, scene)["p"], opts["min_pressure"])
         mu, _ = an.macroscopic_friction(part, mask, scene)
         sub.append({"blocks": k, "t_end": snapshots[count - 1].t, "mu_macro": float(mu), **band_k})
     return {"run": meta["params"]["run"]["name"], "t_from": t_from, "duration": meta["stats"]["duration"],
@@ -267,7 +266,7 @@ def kernels(inputs, outputs, params, wildcards, log=None, threads=1):
     logger = get_logger("split_bottom_kernels", log)
     cfg = params["scene"]
     meta = read_provenance(inputs["run"])
-    scene = scene_of(meta["params"]["scene"], meta["params"]["run"])
+    scene = scene_of_run(meta)
     t_from = window_start(runfile.snapshot_times(inputs["run"]), cfg["coarse_grain"]["steady_from"])
     snapshots = runfile.read_snapshots(inputs["run"], t_min=t_from)[:: cfg["analysis"]["kernel_every"]]
     widths = sorted(cfg["analysis"]["kernel_widths"])
