@@ -1,7 +1,5 @@
 """Scene S2b (seed 004's pentagons): the side–side cluster graph on hand-built graphs with known answers
 (eqs. 17–19), contact classes and partial stresses, the shape in S2's scene, its config and comparison."""
-import copy
-
 import numpy as np
 import pandas as pd
 import pytest

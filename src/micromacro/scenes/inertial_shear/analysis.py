@@ -304,7 +304,6 @@ def contact_classes(snapshot):
         side–side and of vertex–vertex contacts).
     """
     from ...dem.polygons import C_SIDE_SIDE, C_VERTEX_VERTEX
-    from ...micro import select_contacts
 
     free = snapshot.group < 0
     c, cls = snapshot.contacts, snapshot.extra["contact_class"]
