@@ -1,4 +1,5 @@
-"""What every stage function shares: stage seeds, perf records, and reading a scene back from an artifact."""
+"""What every stage function shares: stage seeds, perf records, a run's steady window, and reading a scene back
+from an artifact."""
 import numpy as np
 
 from ..io.artifact import open_h5, read_json
@@ -31,6 +32,18 @@ def read_provenance(path):
         return read_json(path)["provenance"]
     with open_h5(path) as h5:
         return read(h5)
+
+
+def read_window(path, cfg):
+    """The steady window of a run file: its start t_from (s), the fraction ``coarse_grain.steady_from`` of a
+    stage's scene keys ``cfg`` into the record (:func:`micromacro.analysis.steady.window_start`), and its
+    snapshots from there: (t_from, snapshots). The file is read first, so a missing one is named."""
+    from ..analysis.steady import window_start
+    from ..io import runfile
+
+    times = runfile.snapshot_times(path)
+    t_from = window_start(times, cfg["coarse_grain"]["steady_from"])
+    return t_from, runfile.read_snapshots(path, t_min=t_from)
 
 
 def read_fields(path):

@@ -10,7 +10,6 @@ import time
 import numpy as np
 
 from ..analysis.fitting import fit_table
-from ..analysis.steady import window_start
 from ..io import runfile
 from ..io.atomic import atomic_h5, atomic_path, write_json
 from ..io.provenance import attach, provenance
@@ -18,7 +17,7 @@ from ..progress import get_logger
 from ..runner import clear_checkpoint, write_run
 from ..scenes import SCENES
 from ..scenes.base import resolve
-from .common import perf, read_fields, read_provenance, read_scene, stage_seed
+from .common import perf, read_fields, read_provenance, read_scene, read_window, stage_seed
 
 
 def _scene(wildcards):
@@ -74,8 +73,7 @@ def fields(inputs, outputs, params, wildcards, log=None, threads=1):
 
     spec = _scene(wildcards)
     logger = get_logger(f"{spec.name}_fields", log)
-    t_from = window_start(runfile.snapshot_times(inputs["run"]), params["scene"]["coarse_grain"]["steady_from"])
-    snapshots = runfile.read_snapshots(inputs["run"], t_min=t_from)
+    t_from, snapshots = read_window(inputs["run"], params["scene"])
     fields = spec.hook("fields")(snapshots, params["scene"], logger, read_provenance(inputs["run"]))
     with atomic_h5(outputs["fields"]) as h5:
         attach(h5, provenance(params, t_from=t_from, n_snapshots=len(snapshots)))

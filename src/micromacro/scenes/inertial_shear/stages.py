@@ -5,11 +5,10 @@ import time
 
 import numpy as np
 
-from ...analysis.steady import window_start
 from ...io import runfile
 from ...io.atomic import write_json
 from ...io.provenance import config_hash, provenance
-from ...pipeline.common import perf, stage_seed
+from ...pipeline.common import perf, read_window, stage_seed
 from ...progress import Progress, get_logger
 from ...runner import drive
 from . import analysis as an
@@ -152,10 +151,9 @@ def rigid(inputs, outputs, params, wildcards, log=None, threads=1):
 def polar(inputs, outputs, params, wildcards, log=None, threads=1):
     """Seed 004 fig. 9's data: :func:`.analysis.polar_fits` of the steady window of the runs at the smallest
     and the largest nominal I (``inputs['runs']``, in that order), each with its nominal I."""
-    steady_from = params["scene"]["coarse_grain"]["steady_from"]
     records = []
     for path, nominal in zip(inputs["runs"], params["inertial_numbers"]):
-        snaps = runfile.read_snapshots(path, t_min=window_start(runfile.snapshot_times(path), steady_from))
+        _, snaps = read_window(path, params["scene"])
         records.append({"inertial_number": nominal, **an.polar_fits(snaps)})
     write_json(outputs["polar"], {"provenance": provenance(params), "runs": records})
 

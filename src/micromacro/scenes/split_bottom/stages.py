@@ -259,16 +259,13 @@ def kernels(inputs, outputs, params, wildcards, log=None, threads=1):
     ``analysis.kernel_widths`` (every ``analysis.kernel_every``-th snapshot), the band per height at each, and
     per height the line W² = W₀² + c w² through them: W₀ the band width corrected for the kernel (a Gaussian
     of standard deviation w widens an erf profile of width W to sqrt(W² + 2w²): c = 2 expected)."""
-    from ...analysis.steady import window_start
-    from ...io import runfile
-    from ...pipeline.common import read_provenance
+    from ...pipeline.common import read_provenance, read_window
 
     logger = get_logger("split_bottom_kernels", log)
     cfg = params["scene"]
     meta = read_provenance(inputs["run"])
     scene = scene_of_run(meta)
-    t_from = window_start(runfile.snapshot_times(inputs["run"]), cfg["coarse_grain"]["steady_from"])
-    snapshots = runfile.read_snapshots(inputs["run"], t_min=t_from)[:: cfg["analysis"]["kernel_every"]]
+    snapshots = read_window(inputs["run"], cfg)[1][:: cfg["analysis"]["kernel_every"]]
     widths = sorted(cfg["analysis"]["kernel_widths"])
     studies = []
     for w in widths:
