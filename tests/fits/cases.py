@@ -31,6 +31,8 @@ CASES = {
     "nu_p": dict(params=dict(nu_c=0.642, p_nu=0.48), x=np.geomspace(1e-4, 0.05, 30), sigma=0.001),
     "fdev_p": dict(params=dict(F_r=0.12, p_F=26.3, beta=0.5), x=np.geomspace(1e-4, 1.0, 40), sigma=0.001),
     "fdev_I": dict(params=dict(F0=0.1, F2=0.17, I_F0=0.012), x=np.geomspace(1e-4, 0.1, 40), sigma=0.002),
+    "fdev_I_p": dict(params=dict(F_r=0.12, p_F=26.3, beta=0.5, F2=0.17, I_F0=0.012),
+                     x=_grid(np.geomspace(1e-3, 0.3, 10), [1e-3, 1e-2, 0.1, 1.0]), sigma=0.0005),
     "mu_fabric": dict(params=dict(mu_iso=0.01, b=1.38), x=np.linspace(0.02, 0.2, 40), sigma=0.002),
     "stretched_exp": dict(params=dict(mu=0.15, s0=0.05, alpha=0.5), x=np.geomspace(1e-3, 20.0, 40), sigma=0.003),
     "stretched_exp_lower": dict(params=dict(mu=0.15, s0=0.0, alpha=0.5), x=np.geomspace(1e-3, 20.0, 40),

@@ -205,6 +205,24 @@ def fdev_I(I, F0, F2, I_F0):
     return mu_I(I, F0, F2, I_F0)
 
 
+def fdev_I_p(I, pstar, F_r, p_F, beta, F2, I_F0):
+    """Deviatoric fabric over (I, p*): F_dev = F0(p*) + (F2 - F0(p*)) / (1 + I_F0/I), F0(p*) = F_r [1 - (p*/p*_F)^beta].
+
+    Source: seed 003 eq. 23 (table 3's form) with eq. 19's quasistatic F0(p*) (:func:`fdev_I`, :func:`fdev_p`):
+    one law over a grid of (I, p*) points. Domain: I >= 0, p* >= 0.
+
+    Parameters
+    ----------
+    I, pstar : array_like
+        Inertial number, dimensionless pressure.
+    F_r, p_F, beta : float
+        As in :func:`fdev_p`.
+    F2, I_F0 : float
+        As in :func:`fdev_I` (F2 taken independent of p*).
+    """
+    return fdev_I(I, fdev_p(pstar, F_r, p_F, beta), F2, I_F0)
+
+
 def mu_fabric(F_dev, mu_iso, b):
     """Friction from fabric: mu = mu_iso + b F_dev.
 

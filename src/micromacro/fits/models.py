@@ -220,6 +220,18 @@ def _guess_fdev_p(y, pstar, **_):
     return F_r, ratio ** (1 / beta) if ratio > 0 else 10 * pstar.max(), beta
 
 
+def _guess_fdev_I_p(y, I, pstar, **_):
+    pmax = max(pstar.max(), np.finfo(float).tiny)
+    (I_F0, p_F, beta), (F_r, F2) = _scan(
+        y,
+        lambda I_F0, p_F, beta: np.column_stack([(1 - I / (I + I_F0)) * (1 - (pstar / p_F) ** beta), I / (I + I_F0)]),
+        _log_grid(I, n=15),
+        np.geomspace(1.05 * pmax, 1e4 * pmax, 15),
+        EXPONENTS[::3],
+    )
+    return F_r, p_F, beta, F2, I_F0
+
+
 def _guess_mu_fabric(y, F_dev, **_):
     return tuple(_linear(y, np.ones_like(F_dev), F_dev))
 
@@ -299,6 +311,10 @@ LAWS = {
             {"F_r": POSITIVE, "p_F": POSITIVE, "beta": POSITIVE}, _P, _guess_fdev_p),
         Law("fdev_I", laws.fdev_I, ("I",), "F_dev = F0 + (F2 - F0) / (1 + I_F0/I)", "seed 003 eq. 23",
             {"F0": POSITIVE, "F2": POSITIVE, "I_F0": POSITIVE}, _I, _guess_mu_I),
+        Law("fdev_I_p", laws.fdev_I_p, ("I", "pstar"),
+            "F_dev = F0 + (F2 - F0) / (1 + I_F0/I), F0 = F_r [1 - (p*/p_F)^beta]", "seed 003 eqs. 19 and 23",
+            {"F_r": POSITIVE, "p_F": POSITIVE, "beta": POSITIVE, "F2": POSITIVE, "I_F0": POSITIVE}, {**_I, **_P},
+            _guess_fdev_I_p),
         Law("mu_fabric", laws.mu_fabric, ("F_dev",), "mu = mu_iso + b F_dev", "seed 003 eq. 20",
             {"mu_iso": FREE, "b": FREE}, {"F_dev": FREE}, _guess_mu_fabric),
         Law("stretched_exp", laws.stretched_exp, ("l",), "s_D = mu - (mu - s0) exp(-l^alpha)",
