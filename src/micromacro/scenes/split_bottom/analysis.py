@@ -127,7 +127,8 @@ def cell_analysis(fields, scene):
     ``sigma_D``, ``s_D``, ``p``, ``lambda_sigma``), the shear rate γ̇ = sqrt(γ̇_r² + γ̇_z²) (1/s; seed 001
     eq. 1, i.e. twice the strain-rate tensor's D_rφ, D_zφ), the shear-plane tilt θ = arccos(γ̇_r/γ̇) (rad),
     the inertial number I = γ̇ d/sqrt(p/ρ_p) (seed 001 eq. 4) and the fabric's deviator
-    (:func:`fabric_deviator`), each [gr, gz]."""
+    (:func:`micromacro.micro.deviatoric_fabric`: sqrt(3/2 F':F'), seed 003 eq. 4), each [gr, gz]."""
+    from ...micro import deviatoric_fabric
     from ...micro.stress import shear_plane_tilt, stress_analysis
 
     stress = stress_analysis(fields.data["stress"], flow_axis=1, gradient_axis=0)
@@ -137,13 +138,7 @@ def cell_analysis(fields, scene):
     return {"p": stress.p, "tau": stress.tau, "sigma_D": stress.sigma_D, "s_D": stress.s_D,
             "lambda_sigma": stress.lambda_sigma, "shear_rate": rate, "inertial": inertial,
             "tilt": shear_plane_tilt(fields.data["strain_rate"], flow_axis=1, reference_axis=0)[0],
-            "fabric_deviator": fabric_deviator(fields.data["fabric"])}
-
-
-def fabric_deviator(fabric):
-    """F_dev = sqrt(3/2 F':F') of a fabric tensor field [..., 3, 3] (F' its deviator; seed 003 eq. 4)."""
-    dev = fabric - np.trace(fabric, axis1=-2, axis2=-1)[..., None, None] / 3.0 * np.eye(3)
-    return np.sqrt(1.5 * np.sum(dev * dev, axis=(-2, -1)))
+            "fabric_deviator": deviatoric_fabric(fields.data["fabric"])}
 
 
 def band_cells(fields, rows, pressure, min_pressure):
