@@ -130,7 +130,7 @@ split_bottom:             # scene S3: the 3D split-bottom ring shear cell (seed 
 rheometer:                # homogeneous simple shear at fixed p of the other scenes' grains (seed 000's element test)
   enabled: true           # build its figures and tables in `rule all`
   threads: 1              # one thread per run, two runs at once (boxes of 400 grains)
-  materials:              # the grains and contact law of these scenes (k_n = kappa P of each), at p* = p/k_n
+  materials:              # the grains and contact law of these scenes (2D: k_n = kappa P, p* = p/k_n; 3D: p* = p d/k_n)
     inertial_shear:       # S2's frictionless disks: the full grid
       pressures: [1.0e-2, 1.0e-3, 1.0e-4]                    # softest first (each level starts from the one above)
       inertial_numbers: [0.3, 0.2, 0.1, 0.03, 0.01, 0.003]   # largest first (each run continues the one above)
@@ -138,6 +138,18 @@ rheometer:                # homogeneous simple shear at fixed p of the other sce
     plane_shear:          # S1's frictional disks: S1's own p* (1/kappa) over S1's I range, and a softer level
       pressures: [1.0e-3, 1.0e-4]
       inertial_numbers: [0.3, 0.2, 0.1, 0.03]
+    split_bottom_mu0.01:  # seed 000's spheres: S3's grains with seed 000's mu_p = 0.01 (3D, p* = p d/k_n)
+      scene: split_bottom
+      contact: {mu: 0.01}
+      pressures: [1.0e-1, 1.0e-2, 1.0e-3]
+      inertial_numbers: [0.3, 0.2, 0.1, 0.03, 0.01, 0.003]
+      grains: 400         # L ~ 7 d (3D)
+      start_fraction: 0.3 # 3D RSA reaches ~0.38
+    split_bottom:         # S3's own frictionless spheres at the band's p* (~5e-3): its consistency check
+      pressures: [5.0e-3]
+      inertial_numbers: [0.3, 0.2, 0.1, 0.03, 0.01, 0.003]
+      grains: 400
+      start_fraction: 0.3
   grains: 400             # grains per box (L ~ 20 d)
   start_fraction: 0.5     # loose random start of each material's first run
   max_overlap: 0.3        # guard (fraction of d): soft levels overlap more than the other scenes

@@ -112,6 +112,18 @@ rheometer:                # seed 000's element test over the paper's grid (clust
     plane_shear:
       pressures: [1.0e-1, 1.0e-2, 1.0e-3, 1.0e-4]
       inertial_numbers: [0.3, 0.2, 0.1, 0.05, 0.03, 0.01, 3.0e-3, 1.0e-3, 3.0e-4, 1.0e-4]
+    split_bottom_mu0.01:  # seed 000's spheres (S3's grains, mu_p = 0.01): its grid, p* = p d/k_n
+      scene: split_bottom
+      contact: {mu: 0.01}
+      pressures: [1.0e-1, 3.0e-2, 1.0e-2, 3.0e-3, 1.0e-3, 3.0e-4, 1.0e-4]
+      inertial_numbers: [0.3, 0.2, 0.1, 0.05, 0.03, 0.01, 3.0e-3, 1.0e-3, 3.0e-4, 1.0e-4]
+      grains: 4000        # L ~ 15 d
+      start_fraction: 0.3
+    split_bottom:         # S3's frictionless spheres (seed 001) over the band's p* range
+      pressures: [1.0e-2, 3.0e-3, 1.0e-3]
+      inertial_numbers: [0.3, 0.2, 0.1, 0.05, 0.03, 0.01, 3.0e-3, 1.0e-3, 3.0e-4, 1.0e-4]
+      grains: 4000
+      start_fraction: 0.3
   grains: 2000            # L ~ 45 d
   start_fraction: 0.5
   max_overlap: 0.5        # p* = 0.1 overlaps ~ 0.2 d

@@ -338,18 +338,28 @@ properties:
       threads: {type: integer, minimum: 1, default: 1, description: "threads per rheometer run (boxes of a few hundred grains run fastest on one thread, several runs at once)"}
       materials:
         type: object
-        description: "scene name -> its grid: the grains and contact law of that scene (its grains, contact, integration and pressure keys, k_n = kappa P) sheared at each (p*, I)"
+        description: "material name -> its grid: the grains and contact law of a scene (its grains, contact, integration and, in 2D, pressure keys: k_n = kappa P in S1 and S2, k_n in the split-bottom cell) sheared at each (p*, I)"
         default: {}
-        propertyNames: {enum: [plane_shear, inertial_shear]}
+        propertyNames: {pattern: "^[a-z][a-z0-9_.]*$"}
         additionalProperties:
           type: object
           additionalProperties: false
           properties:
+            scene: {enum: [plane_shear, inertial_shear, split_bottom], description: "the scene whose grains these are (default: the material's name)"}
+            contact:
+              type: object
+              additionalProperties: false
+              default: {}
+              description: "contact values that differ from the scene's (a variant: the same grains with another particle friction)"
+              properties:
+                mu: {type: number, minimum: 0}
+            grains: {type: integer, minimum: 16, description: "grains per box for this material (default: the section's grains)"}
+            start_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.55, description: "solid fraction of this material's loose start (default: the section's; 3D RSA reaches about 0.38)"}
             pressures:
               type: array
               minItems: 1
               items: {type: number, exclusiveMinimum: 0, maximum: 0.5}
-              description: "p* = p/k_n (2D), softest first: the first run of each level continues the level before it"
+              description: "p* = p/k_n (2D) or p <D>/k_n (3D), softest first: the first run of each level continues the level before it"
             inertial_numbers:
               type: array
               minItems: 1
@@ -398,7 +408,7 @@ properties:
         description: "One grid point rerun with the barostat's gain or cadence or the box size changed: the result must not depend on them beyond its error"
         default: {}
         properties:
-          material: {enum: [plane_shear, inertial_shear], default: inertial_shear, description: "material of the probes (one of materials)"}
+          material: {type: string, default: inertial_shear, description: "material of the probes (one of materials)"}
           pstar: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "p* of the probes (one of the material's pressures)"}
           inertial: {type: number, exclusiveMinimum: 0, default: 0.03, description: "I of the probes (one of the material's inertial numbers)"}
           variants:

@@ -109,6 +109,10 @@ rheometer:                # homogeneous shear at fixed p of the other scenes' gr
     plane_shear:          # S1's frictional disks (a soft level: its loose start compresses in a few strain units)
       pressures: [1.0e-2]
       inertial_numbers: [0.3]
+    split_bottom:         # S3's spheres (3D, p* = p d/k_n)
+      pressures: [1.0e-2]
+      inertial_numbers: [0.3]
+      start_fraction: 0.3 # 3D RSA reaches ~0.38
   grains: 64
   precision: {target: 0.03, slow_target: 0.03, min_window: 2.0, max_strain: 12.0}
   samples_per_strain: 20

@@ -189,14 +189,14 @@ def test_default_study_plans_every_stage(tmp_path):
                  "inertial_shear_probe", "inertial_shear_rigid", "s2_vs_paper", "s2_fig04_mu_I", "s2_stability"):
         assert f"rule {rule}:" in out or f"localrule {rule}:" in out, rule
     assert out.count("rule packing:") == 4 and out.count("rule steady:") == 5  # S1, S2, S2b, S3, the rheometer
-    # the rheometer's two materials and two probe box sizes, S3's wedge probe
-    assert out.count("rule packing_named:") == 5
+    # the rheometer's four materials and two probe box sizes, S3's wedge probe
+    assert out.count("rule packing_named:") == 7
     config = load(ROOT / "config" / "config.yaml")
     runs = len(config["plane_shear"]["velocities"]) + len(config["inertial_shear"]["inertial_numbers"]) + len(
         config["inertial_shear"]["continued"]["inertial_numbers"])
     assert runs == 8 + 11  # S1: 8 velocities; S2: 9 from the packing, 2 continued
     rheometer = SCENES["rheometer"].runs(config["rheometer"])
-    assert len(rheometer) == 18 + 8 + 4  # S2's grains 3 x 6, S1's 2 x 4, four probes
+    assert len(rheometer) == 18 + 8 + 18 + 6 + 4  # S2's grains 3 x 6, S1's 2 x 4, seed 000's spheres 3 x 6, S3's 1 x 6, 4 probes
     split_bottom = SCENES["split_bottom"].runs(config["split_bottom"])
     assert len(split_bottom) == 3  # the main run, twice its rate, twice its rate in a wedge twice as wide
     polygons = SCENES["polygon_shear"].runs(config["polygon_shear"])

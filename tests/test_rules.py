@@ -42,7 +42,8 @@ def test_every_rule_of_the_workflow_has_its_function():
 
 def test_every_scene_hook_resolves():
     for spec in SCENES.values():
-        assert {"packing", "shear", "fields", "steady_row"} == set(spec.hooks)
+        assert {"packing", "shear", "fields", "steady_row"} <= set(spec.hooks) <= {"packing", "shear", "fields",
+                                                                                   "steady_row", "material"}
         assert all(callable(spec.hook(name)) for name in spec.hooks)
         assert hasattr(resolve(spec.scene), "from_config")
 

@@ -90,20 +90,45 @@ def test_offset_starts_from_le_shift():
     assert box.le_offset(2.0) == pytest.approx(np.mod(3.0 + 0.5 * 8.0 * 2.0, 10.0))
 
 
+def _servoed_stress(sim, baro, updates=900, settle=600):
+    """σ_yy at each barostat update after the first ``settle`` of ``updates`` (20 steps apart)."""
+    syy = []
+    for k in range(updates):
+        m = baro.update(sim)
+        sim.run(20)
+        if k >= settle:
+            syy.append(m["stress"][1, 1])
+    return np.array(syy)
+
+
 def test_barostat_holds_an_elastic_packing_at_its_pressure(packing2d):
     """Known answer: a jammed elastic packing, no shear, started 3 % too dense; the servo brings the mean
     normal stress sigma_yy to the set p (to within 0.2 %; after a plastic relaxation of ~400 updates)."""
     sim = _sim(packing2d, factor=0.97)
     target = 2e-3 * KN
     baro = Barostat(target, KN, np.sqrt(target), gain=0.5, every=20)
-    syy = []
-    for k in range(900):
-        m = baro.update(sim)
-        sim.run(20)
-        if k >= 600:
-            syy.append(m["stress"][1, 1])
+    syy = _servoed_stress(sim, baro)
     assert np.mean(syy) == pytest.approx(target, rel=2e-3)
     assert np.std(syy) < 0.01 * target  # settled, not oscillating
+
+
+def test_barostat_holds_a_3d_elastic_packing_at_its_pressure():
+    """Known answer in 3D (the rheometer's spheres): a periodic packing of 300 spheres squeezed to φ = 0.66
+    (p* = p d/k_n ≈ 0.03) under a servo with the 3D modulus k_n/⟨d⟩ set at p* = 2·10⁻³: the box expands and
+    σ_yy settles at p (within 0.5 %), steadily."""
+    from micromacro.dem.prepare import random_packing
+
+    x, radius, L = random_packing(300, 3, 0.66, seed=2, stages=6, steps=150)
+    sim = Simulation(Particles.create(x, radius, 1.0, rotation=False), Box(np.zeros(3), L, (True,) * 3),
+                     ContactModel(KN, kt_ratio=0.0, restitution=0.3, mu=0.0, tangential="none"), n_c=30, skin=0.1)
+    d = 2 * radius.mean()
+    target = 2e-3 * KN / d
+    assert sim.measure()["stress"][1, 1] > 5 * target  # starts far above p
+    baro = Barostat(target, KN / d, np.sqrt(target), gain=0.5, every=20)
+    syy = _servoed_stress(sim, baro)
+    assert np.mean(syy) == pytest.approx(target, rel=5e-3)
+    assert np.std(syy) < 0.01 * target
+    assert sim.box.length[1] > L[1] and np.all(sim.box.length[[0, 2]] == L[[0, 2]])  # only L_y moved
 
 
 def test_barostat_law_and_its_speed_limit():

@@ -46,6 +46,30 @@ def test_materials_are_the_named_scenes(smoke):
     assert s2.time_unit(1e-3) == pytest.approx(s2.d * np.sqrt(s2.density / (1e-3 * s2.kn)))
 
 
+def test_split_bottom_spheres_are_a_3d_material(smoke):
+    """S3's spheres: diameters uniform in d(1 ± 1/3) (ratio 2), k_n in N/m, p* = p⟨D⟩/k_n (seed 000); a variant
+    takes the same grains with its own μ_p."""
+    props = smoke["rheometer"]["materials"]["split_bottom"]["properties"]
+    m = Material.from_section("split_bottom", props)
+    assert m.dim == 3 and not m.frictional and m.kn == smoke["split_bottom"]["contact"]["kn"]
+    assert m.d == pytest.approx(smoke["split_bottom"]["grains"]["diameter"])
+    assert m.pressure(1e-2) == pytest.approx(1e-2 * m.kn / m.d) and m.modulus == pytest.approx(m.kn / m.d)
+    assert m.solid_volume([1.0, 2.0]) == pytest.approx(4 * np.pi / 3 * 9.0)
+    cfg = load("config/smoke.yaml", {"rheometer": {"materials": {"spheres_mu": {
+        "scene": "split_bottom", "contact": {"mu": 0.01}, "pressures": [1e-2], "inertial_numbers": [0.3]}},
+        "probes": {"variants": {}}}})
+    variant = Material.from_section("spheres_mu", cfg["rheometer"]["materials"]["spheres_mu"]["properties"])
+    assert variant.frictional and variant.mu == 0.01 and variant.size_law == m.size_law
+
+
+def test_a_material_needs_a_scene_with_grains():
+    from micromacro.config import ConfigError
+
+    with pytest.raises(ConfigError, match="grains the rheometer can shear"):
+        load("config/smoke.yaml", {"rheometer": {"materials": {"sand": {"pressures": [1e-3], "inertial_numbers": [0.3]}},
+                                                 "probes": {"variants": {}}}})
+
+
 def test_probe_point_must_be_on_the_grid():
     from micromacro.config import ConfigError
 
@@ -136,16 +160,20 @@ def test_interpolation_in_log_I():
     assert np.isnan(interpolate(level, "mu", 0.5)[0])
 
 
-def test_a_short_run_measures_the_p_star_and_I_it_was_set_at(smoke):
-    """A 64-grain box from a loose start at (p*, I) = (1e-2, 0.3): after the detected transient the barostat
-    holds sigma_yy at p = p* k_n and the measured I = <U/L_y> d / sqrt(p/rho) is the set one (the box ends near
-    square, so U/L_y is the set rate); mu of frictionless disks at I = 0.3 is near 0.4 (the default grid's 0.36-0.40)."""
+@pytest.mark.parametrize("name,fraction,phi_range", [("inertial_shear", 0.5, (0.7, 0.85)),
+                                                      ("split_bottom", 0.3, (0.5, 0.66))])
+def test_a_short_run_measures_the_p_star_and_I_it_was_set_at(smoke, name, fraction, phi_range):
+    """A 64-grain box (2D disks; 3D spheres) from a loose start at (p*, I) = (1e-2, 0.3): after the detected
+    transient the barostat holds sigma_yy at p = p* k_n (3D: p* k_n/d) and the measured I = <U/L_y> d / sqrt(p/rho)
+    is the set one (the box ends near square, so U/L_y is the set rate); mu of frictionless grains at I = 0.3 is
+    near 0.3-0.4 (the default grids' 0.36-0.40 for disks, 0.30 for spheres)."""
     from micromacro.runner import drive
     from micromacro.scenes.rheometer import scene as sc
 
     cfg = smoke["rheometer"]
-    material = Material.from_section("inertial_shear", cfg["materials"]["inertial_shear"]["properties"])
-    start = sc.loose_start(material, 64, 0.5, np.random.default_rng(5))
+    material = Material.from_section(name, cfg["materials"][name]["properties"])
+    start = sc.loose_start(material, 64, fraction, np.random.default_rng(5))
+    assert an.snapshot_volume(start) / np.prod(start.box_hi) == pytest.approx(fraction)
     sim = sc.shear_simulation(material, start, 1e-2, 0.3, 0.3, continued=False)
     control = sc.barostat(material, 1e-2, sim, cfg["servo"])
     per_strain = 1.0 / (0.3 / material.time_unit(1e-2) * sim.dt)
@@ -159,4 +187,69 @@ def test_a_short_run_measures_the_p_star_and_I_it_was_set_at(smoke):
     win = slice(-row["samples"], None)
     rate, p = np.mean(out.series["gamma_dot"][win]), np.mean(out.series["syy"][win])
     assert row["I"] == pytest.approx(rate * material.d / np.sqrt(p / material.density), rel=1e-9)
-    assert 0.3 < row["mu"] < 0.5 and 0.7 < row["phi"] < 0.85
+    assert 0.25 < row["mu"] < 0.5 and phi_range[0] < row["phi"] < phi_range[1]
+
+
+def _sphere_grid():
+    """Seed 000's laws (eqs. 7 and 9) and a saturating fabric with β = 0.5 (seed 003 eqs. 19, 23) on a 3 × 8
+    (p*, I) grid of 3D rows, 0.3 % noise."""
+    from micromacro.papers import seed000
+
+    rng = np.random.default_rng(11)
+    mu_law, phi_law, fab = get_law("mu_I_soft").func, get_law("phi_mult").func, get_law("fdev_I_p").func
+    rows = []
+    for pstar in (1e-1, 1e-2, 1e-3):
+        for inertial in np.geomspace(3e-3, 0.3, 8):
+            mu = mu_law(inertial, pstar, **seed000.LAWS["mu_I"], pstar0=seed000.LAWS["pstar0"])
+            phi = phi_law(inertial, pstar, **seed000.LAWS["phi_mult"])
+            f = fab(inertial, pstar, F_r=0.12, p_F=0.5, beta=0.5, F2=0.2, I_F0=0.03)
+            rows.append({"material": "spheres", "dim": 3, "probe": "", "frictional": 1, "pstar_nominal": pstar,
+                         "pstar": pstar, "I": inertial, "mu": mu * (1 + rng.normal(0, 0.003)), "mu_err": 0.003 * mu,
+                         "phi": phi * (1 + rng.normal(0, 0.0005)), "phi_err": 0.0005 * phi,
+                         "F_dev": f * (1 + rng.normal(0, 0.003)), "F_dev_err": 0.003 * f})
+    return pd.DataFrame(rows)
+
+
+def test_sphere_rows_agree_on_a_grid_built_from_seed_000s_laws(tmp_path):
+    """Known answer for rheometer_vs_paper's sphere rows: a grid drawn from seed 000's own laws (and β = 0.5)
+    gives every row 'agree'; the rows belong to the material with S3's grains and μ_p = 0.01."""
+    import json
+
+    from micromacro.papers import seed000
+
+    grid = _sphere_grid()
+    table, fits = tmp_path / "steady.csv", tmp_path / "laws.json"
+    grid.to_csv(table, index=False)
+    fits.write_text(json.dumps({"materials": {"spheres": material_fits(grid)}}))
+    cfg = {"materials": {"spheres": {"properties": {"scene": "split_bottom", "contact": {"mu": 0.01}}}}}
+    assert seed000.paper_spheres(cfg) == "spheres"
+    out = seed000.rheometer_vs_paper(table, fits, cfg)
+    assert len(out) == 8 and set(out["verdict"]) == {"agree"}, out[["quantity", "measured", "verdict"]]
+    cfg["materials"]["spheres"]["properties"]["contact"]["mu"] = 0.0  # S3's own frictionless grains: not seed 000's
+    assert seed000.paper_spheres(cfg) is None and len(seed000.rheometer_vs_paper(table, fits, cfg)) == 0
+
+
+def test_consistency_takes_each_point_at_its_own_I_and_nearest_p_star(tmp_path):
+    """S3's band point is compared at the band's median I on the rheometer level nearest its p*; S2's at its
+    own I on the level of 1/κ."""
+    from micromacro.papers import seed000
+
+    rheo = pd.DataFrame([{"material": m, "probe": "", "pstar_nominal": p, "pstar": p, "I": i, "mu": mu, "mu_err": 0.001}
+                         for m in ("split_bottom", "inertial_shear") for p, shift in ((1e-2, 0.0), (1e-4, 0.05))
+                         for i, mu in ((0.001, 0.1 + shift), (0.01, 0.2 + shift))]).assign(
+                            phi=0.8, phi_err=0.001, delta=0.0, delta_err=0.001)
+    table = tmp_path / "rheo.csv"
+    rheo.to_csv(table, index=False)
+    (tmp_path / "split_bottom").mkdir()
+    (tmp_path / "inertial_shear").mkdir()
+    pd.DataFrame({"mu_macro": [0.2], "I_band_median": [10 ** -2.5], "pstar_band_median": [5e-3]}).to_csv(
+        tmp_path / "split_bottom" / "steady.csv", index=False)
+    pd.DataFrame({"mu": [0.2], "mu_err": [0.002], "nu": [0.8], "delta": [0.0], "I": [10 ** -2.5]}).to_csv(
+        tmp_path / "inertial_shear" / "steady.csv", index=False)
+    cfg = {"materials": {"inertial_shear": {"properties": {"contact": {"kappa": 1e4}}}}}
+    out = seed000.consistency(table, None, [tmp_path / "split_bottom" / "steady.csv",
+                                            tmp_path / "inertial_shear" / "steady.csv"], cfg)
+    s3 = out[out["scene"] == "split_bottom"].iloc[0]
+    assert s3["pstar_rheometer"] == 1e-2 and s3["rheometer"] == pytest.approx(0.15)  # halfway in log I, level 1e-2
+    s2 = out[(out["scene"] == "inertial_shear") & (out["quantity"] == "mu")].iloc[0]
+    assert s2["pstar_scene"] == 1e-4 and s2["rheometer"] == pytest.approx(0.2) and s2["difference"] == pytest.approx(0.0)

@@ -10,11 +10,13 @@ from matplotlib.ticker import NullFormatter
 
 from ..fits.models import get_law
 from ..io.artifact import read_json
-from ..papers.seed000 import SCENE_COLUMNS, error_of, stiffest_level
-from ..scenes.rheometer.analysis import grid_rows
+from ..papers.seed000 import LAWS as PAPER_LAWS
+from ..papers.seed000 import SCENE_COLUMNS, error_of, nearest_level, paper_spheres, scene_state
+from ..scenes.rheometer.analysis import grid_rows, without_probes
 from .style import fit_label, fit_linestyle, new_figure, note_unreliable, save
 
-TITLES = {"inertial_shear": "S2's frictionless disks", "plane_shear": "S1's frictional disks"}
+TITLES = {"inertial_shear": "S2's frictionless disks", "plane_shear": "S1's frictional disks",
+          "split_bottom": r"S3's spheres, $\mu_p$ = 0"}
 
 
 def _grid_rows(table, material):
@@ -33,6 +35,28 @@ def _colour(k):
     return f"C{k}"
 
 
+def _panels(axes, table, reports, materials):
+    """Per material, its panel of the row ``axes``: (axis, material, its fit reports, an I grid spanning its
+    points, its levels as (k, (p*, rows)))."""
+    for col, material in enumerate(materials):
+        grid = _i_grid(table[table["material"] == material])
+        yield axes[col], material, reports[material], grid, list(enumerate(_grid_rows(table, material)))
+
+
+def _label(ax, material, ylabel, legend):
+    """A material's panel: log I axis, its y label, its title and its legend at ``legend``."""
+    _log_i(ax)
+    ax.set_ylabel(ylabel)
+    ax.set_title(TITLES.get(material, material), fontsize=8)
+    ax.legend(fontsize=5, loc=legend)
+
+
+def _points(ax, rows, column, k, pstar):
+    """One p* level's ``column`` against I with its errors, in the level's colour."""
+    ax.errorbar(rows["I"], rows[column], yerr=rows[column + "_err"], fmt="o", color=_colour(k), capsize=2, ms=3,
+                label=f"$p^*$ = {pstar:g}")
+
+
 def _log_i(ax):
     """Log I axis, major labels only (a narrow range would crowd the minor ones)."""
     ax.set_xscale("log")
@@ -45,10 +69,12 @@ def _read(table, fits):
     return pd.read_csv(table), read_json(fits)["materials"]
 
 
-def mu_I(table, fits, out):
+def mu_I(table, fits, out, cfg=None):
     """μ against I for every p* level of each material with the μ(I) fit of each level (eq. 6), and the
-    collapse μ/(1 − (p*/p*₀)^½) against I with the joint fit of eq. 7 (where the grid has two levels)."""
+    collapse μ/(1 − (p*/p*₀)^½) against I with the joint fit of eq. 7 (where the grid has two levels); on the
+    collapse of seed 000's spheres (:func:`micromacro.papers.seed000.paper_spheres`), seed 000's own μ(I)."""
     table, reports = _read(table, fits)
+    spheres = paper_spheres(cfg) if cfg else None
     materials = list(reports)
     fig, axes = new_figure(2, len(materials), width=3.4, height=3.4)
     unreliable = {}
@@ -58,8 +84,7 @@ def mu_I(table, fits, out):
         grid = _i_grid(table[table["material"] == material])
         for k, (pstar, rows) in enumerate(_grid_rows(table, material)):
             level = rep["levels"][f"{pstar:g}"]["mu_I"]
-            ax.errorbar(rows["I"], rows["mu"], yerr=rows["mu_err"], fmt="o", color=_colour(k), capsize=2, ms=3,
-                        label=f"$p^*$ = {pstar:g}")
+            _points(ax, rows, "mu", k, pstar)
             ax.plot(grid, get_law("mu_I").func(grid, **_values(level)), fit_linestyle(level), color=_colour(k), lw=1,
                     label=fit_label(level, r"{mu_s:.3f} + ({mu_2:.2f} − {mu_s:.3f})/(1 + {I0:.3f}/I)"))
             unreliable[f"{material} p*={pstar:g} mu_I"] = level
@@ -74,9 +99,14 @@ def mu_I(table, fits, out):
                           fit_linestyle(rep["mu_I_soft"]), color="k", lw=1,
                           label=fit_label(rep["mu_I_soft"], r"eq. 7: $p^*_0$ = {pstar0:.3g}"))
             unreliable[f"{material} mu_I_soft"] = rep["mu_I_soft"]
+            if material == spheres:
+                collapse.plot(grid, get_law("mu_I").func(grid, **PAPER_LAWS["mu_I"]), ":", color="0.4", lw=1,
+                              label="seed 000: {mu_s:.2f} + ({mu_2:.2f} − {mu_s:.2f})/(1 + {I0:.2f}/I)".format(
+                                  **PAPER_LAWS["mu_I"]))
         else:
             collapse.text(0.5, 0.5, "one p* level: no softness fit", transform=collapse.transAxes, ha="center")
-        for a in (ax, collapse):
+            collapse.set_axis_off()
+        for a in (ax, collapse) if "mu_I_soft" in rep else (ax,):
             _log_i(a)
             a.legend(fontsize=5, loc="upper left")
         ax.set_ylabel(r"$\mu = -\sigma_{xy}/\sigma_{yy}$")
@@ -93,12 +123,9 @@ def phi_I(table, fits, out):
     materials = list(reports)
     fig, axes = new_figure(1, len(materials), width=3.4, height=2.9)
     unreliable = {}
-    for col, material in enumerate(materials):
-        ax, rep = axes[0, col], reports[material]
-        grid = _i_grid(table[table["material"] == material])
-        for k, (pstar, rows) in enumerate(_grid_rows(table, material)):
-            ax.errorbar(rows["I"], rows["phi"], yerr=rows["phi_err"], fmt="o", color=_colour(k), capsize=2, ms=3,
-                        label=f"$p^*$ = {pstar:g}")
+    for ax, material, rep, grid, levels in _panels(axes[0], table, reports, materials):
+        for k, (pstar, rows) in levels:
+            _points(ax, rows, "phi", k, pstar)
             for law, style in (("phi_mult", "-"), ("phi_add", ":")):
                 if law in rep:
                     p = np.full_like(grid, rows["pstar"].mean())
@@ -108,25 +135,29 @@ def phi_I(table, fits, out):
             if law in rep:
                 ax.plot([], [], "k" + ("-" if law == "phi_mult" else ":"), lw=1, label=fit_label(rep[law], text))
                 unreliable[f"{material} {law}"] = rep[law]
-        _log_i(ax)
-        ax.set_ylabel(r"solid fraction $\varphi$")
-        ax.set_title(TITLES.get(material, material), fontsize=8)
-        ax.legend(fontsize=5, loc="lower left")
+        _label(ax, material, r"solid fraction $\varphi$", "lower left")
     note_unreliable(fig, unreliable)
     save(fig, out)
 
 
+#: The scenes' points in the consistency figure.
+SCENE_LABELS = {"plane_shear": "S1 bulk (plates)", "inertial_shear": "S2 bulk (walls)",
+                "split_bottom": r"S3 band: $\mu_{macro}$ at its median $I$"}
+
+
 def consistency(table, fits, scenes, out, cfg=None):
-    """For each material, the rheometer's points at its stiffest p* (the scenes' own) with the steady points of
-    the scene whose grains they are: μ (and φ, and Δ for S2) against I, walls and plates against none."""
+    """For each material, the rheometer's points on its p* level nearest the scene's own (S1, S2: 1/κ; S3: the
+    band's median cell) with the steady points of the scene whose grains they are: μ (and φ, and Δ for S2)
+    against I, walls, plates and a banded flow against none."""
     table = pd.read_csv(table)
     names = [Path(p).parent.name for p in scenes]
     quantities = sorted({q for n in names for q in SCENE_COLUMNS[n]}, key=["mu", "phi", "delta"].index)
     fig, axes = new_figure(len(quantities), len(names), width=3.3, height=2.4)
     labels = {"mu": r"$\mu$", "phi": r"$\varphi$", "delta": r"$\Delta = (\sigma_{xx}-\sigma_{yy})/2\sigma_{yy}$"}
     for col, (name, path) in enumerate(zip(names, scenes)):
-        level = stiffest_level(table, name)
         scene = pd.read_csv(path)
+        inertial, pstar = scene_state(name, scene, cfg)
+        level = nearest_level(table, name, float(np.median(pstar)))
         for row, quantity in enumerate(quantities):
             ax = axes[row, col]
             column = SCENE_COLUMNS[name].get(quantity)
@@ -135,13 +166,42 @@ def consistency(table, fits, scenes, out, cfg=None):
                 continue
             ax.errorbar(level["I"], level[quantity], yerr=level[quantity + "_err"], fmt="o-", color="C0", capsize=2,
                         ms=3, lw=0.8, label=f"rheometer, $p^*$ = {level['pstar_nominal'].iloc[0]:g}")
-            ax.errorbar(scene["I"], scene[column], yerr=error_of(scene, column), fmt="s", color="C3", capsize=2, ms=3,
-                        mfc="none", label={"plane_shear": "S1 bulk (plates)", "inertial_shear": "S2 bulk (walls)"}[name])
+            ax.errorbar(inertial, scene[column], yerr=error_of(scene, column), fmt="s", color="C3", capsize=2, ms=3,
+                        mfc="none", label=SCENE_LABELS[name] + (f", $p^*$ ≈ {np.median(pstar):.2g}"
+                                                                if np.all(np.isfinite(pstar)) else ""))
             _log_i(ax)
             ax.set_ylabel(labels[quantity])
             ax.legend(fontsize=5)
             if row == 0:
                 ax.set_title(TITLES.get(name, name), fontsize=8)
+    save(fig, out)
+
+
+def fabric(table, fits, out):
+    """The contact fabric's deviator F_dev = sqrt(3/2 F':F') of the 3D materials against I for each p* level, with
+    seed 003's table-3 form per level (dotted) and its form with eq. 19's F⁰(p*) over the grid (solid; dashed
+    where unreliable)."""
+    table, reports = _read(table, fits)
+    materials = [m for m in reports if "fdev_I_p" in reports[m] or any("fdev_I" in lv for lv in reports[m]["levels"].values())]
+    fig, axes = new_figure(1, max(1, len(materials)), width=3.4, height=2.9)
+    unreliable = {}
+    for ax, material, rep, grid, levels in _panels(axes[0], table, reports, materials):
+        for k, (pstar, rows) in levels:
+            _points(ax, rows, "F_dev", k, pstar)
+            level = rep["levels"][f"{pstar:g}"].get("fdev_I")
+            if level:
+                ax.plot(grid, get_law("fdev_I").func(grid, **_values(level)), ":", color=_colour(k), lw=0.8)
+                unreliable[f"{material} p*={pstar:g} fdev_I"] = level
+            if "fdev_I_p" in rep:
+                ax.plot(grid, get_law("fdev_I_p").func(grid, np.full_like(grid, rows["pstar"].mean()),
+                                                       **_values(rep["fdev_I_p"])),
+                        fit_linestyle(rep["fdev_I_p"]), color=_colour(k), lw=1)
+        if "fdev_I_p" in rep:
+            ax.plot([], [], "k-", lw=1, label=fit_label(rep["fdev_I_p"], r"eqs. 19+23: $\beta$ = {beta:.2f}, "
+                                                        r"$F^{{(2)}}$ = {F2:.3f}, $I_{{F0}}$ = {I_F0:.3g}"))
+            unreliable[f"{material} fdev_I_p"] = rep["fdev_I_p"]
+        _label(ax, material, r"$F_{dev}$ of the contact normals", "best")
+    note_unreliable(fig, unreliable)
     save(fig, out)
 
 
@@ -154,7 +214,7 @@ def cost_accuracy(table, cost, perf, out):
 
     table = pd.read_csv(table)
     records = read_json(cost)["records"]
-    grid = table[table["probe"].fillna("") == ""].copy()
+    grid = without_probes(table).copy()
     seconds = {}
     for path in perf:
         record = read_json(path)
@@ -181,7 +241,7 @@ def cost_accuracy(table, cost, perf, out):
     ax.set_xlabel("CPU s")
     ax.set_ylabel(r"$\sigma_\mu / \mu$")
     ax.legend(fontsize=5)
-    markers = {"inertial_shear": "o", "plane_shear": "s"}
+    markers = {"inertial_shear": "o", "plane_shear": "s", "split_bottom": "^"}
     for k, (pstar, rows) in enumerate(grid.groupby("pstar_nominal")):
         for material, sub in rows.groupby("material"):
             sc = axes[0, 1].scatter(sub["seconds"], sub["mu_err"] / sub["mu"], c=np.log10(sub["I"]), cmap="viridis",

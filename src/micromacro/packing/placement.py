@@ -1,6 +1,6 @@
 """Loose non-overlapping placement: random sequential addition (RSA).
 
-:func:`random_placement` places disks in a periodic box or band; :func:`sequential_placement`
+:func:`random_placement` places disks or spheres in a periodic box or band; :func:`sequential_placement`
 places spheres or disks at the candidate centres of any region, with rotated periodic images
 (the angular wedge). Grains are placed largest first, each at uniform
 random positions until one overlaps no grain already placed, so the start carries no lattice
@@ -12,46 +12,49 @@ import numpy as np
 
 
 def random_placement(rng, radius, length, periodic_y=True, max_tries=2000):
-    """Centres of disks placed without overlap in the box [0, L_x) × [0, L_y), periodic in x.
+    """Centres of disks (2D) or spheres (3D) placed without overlap in the box [0, L_x) × [0, L_y) (× [0, L_z)),
+    periodic in x (and z).
 
     Parameters
     ----------
     rng : numpy.random.Generator
     radius : ndarray [n]
         Radii (m).
-    length : (float, float)
-        Box lengths L_x, L_y (m).
+    length : sequence of float [dim]
+        Box lengths L_x, L_y (, L_z) (m).
     periodic_y : bool
-        Periodic in y as well (minimum image); otherwise every disk lies inside the band,
+        Periodic in y as well (minimum image); otherwise every grain lies inside the band,
         r_i ≤ y_i ≤ L_y − r_i.
     max_tries : int
         Random positions tried per grain before giving up.
 
     Returns
     -------
-    ndarray [n, 2]
+    ndarray [n, dim]
         Centres (m) in the order of ``radius``.
 
     Raises
     ------
     RuntimeError
-        When a grain finds no room (solid fraction too high for RSA).
+        When a grain finds no room (solid fraction too high for RSA: ≈ 0.55 in 2D, ≈ 0.38 in 3D).
     """
     radius = np.asarray(radius, dtype=float)
     length = np.asarray(length, dtype=float)
     if not periodic_y and length[1] < 2 * radius.max():
         raise RuntimeError(f"random_placement: band of height {length[1]:g} m is thinner than a grain")
+    dim = length.size
+    periodic = [axis != 1 or periodic_y for axis in range(dim)]
     order = np.argsort(-radius, kind="stable")
-    x = np.zeros((len(radius), 2))
+    x = np.zeros((len(radius), dim))
     for k, i in enumerate(order):
         placed = order[:k]
-        lo = 0.0 if periodic_y else radius[i]
+        lo = [0.0 if periodic[axis] else radius[i] for axis in range(dim)]
         for _ in range(max_tries):
-            trial = np.array([rng.uniform(0.0, length[0]), rng.uniform(lo, length[1] - lo)])
+            trial = np.array([rng.uniform(lo[axis], length[axis] - lo[axis]) for axis in range(dim)])
             sep = trial - x[placed]
-            sep[:, 0] -= length[0] * np.round(sep[:, 0] / length[0])
-            if periodic_y:
-                sep[:, 1] -= length[1] * np.round(sep[:, 1] / length[1])
+            for axis in range(dim):
+                if periodic[axis]:
+                    sep[:, axis] -= length[axis] * np.round(sep[:, axis] / length[axis])
             if np.all(np.einsum("ij,ij->i", sep, sep) >= (radius[placed] + radius[i]) ** 2):
                 x[i] = trial
                 break

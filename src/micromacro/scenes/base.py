@@ -100,7 +100,9 @@ class Scene:
         ``packing(cfg, rng, logger[, name]) -> (snapshot, stats)`` (``name``: a named packing,
         :attr:`Run.packing`), ``shear(cfg, run, start, logger, checkpoint) -> (sim, series, snapshots,
         wall s, CPU s, stats)``, ``fields(snapshots, cfg, logger, meta) -> Fields`` (``meta``: the run's
-        provenance), ``steady_row(scene, provenance, fields, snapshots, series, t_from, cfg) -> dict``.
+        provenance), ``steady_row(scene, provenance, fields, snapshots, series, t_from, cfg) -> dict``;
+        where another scene shears its grains (the rheometer), ``material(section) -> (dimension, size law,
+        k_n)`` of its grains, contact, integration and pressure keys.
     fits : tuple of micromacro.analysis.fitting.Fit
         The laws fitted to its steady table.
     steady_order : str or None

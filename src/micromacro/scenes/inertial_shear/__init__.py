@@ -157,7 +157,8 @@ def declare(config):
 SPEC = Scene(
     name=NAME, category=CATEGORY, scene=f"{_HERE}.scene:InertialShear", keys=KEYS, runs=runs,
     hooks={"packing": f"{_HERE}.stages:packing", "shear": f"{_HERE}.stages:shear",
-           "fields": "micromacro.analysis.bulk:gap_profile", "steady_row": f"{_HERE}.stages:steady_row"},
+           "fields": "micromacro.analysis.bulk:gap_profile", "steady_row": f"{_HERE}.stages:steady_row",
+           "material": f"{_HERE}.scene:material"},
     fits=(Fit("mu", "mu_power", 1), Fit("sin_phi_star", "mu_power", 1), Fit("nu", "nu_power", 1),
           Fit("z_star", "nu_power", 4)),  # z* fitted as z*/4 (its isostatic value): eq. 11's nu0 is a fraction
     stages=declare, steady_order="I_nominal", check=check,

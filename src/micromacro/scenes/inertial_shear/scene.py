@@ -145,6 +145,13 @@ class InertialShear:
 
 
 # --------------------------------------------------------------------- isotropic compression
+def material(section):
+    """S2's disks as another scene shears them (the rheometer; ``section``: this scene's grains, contact and
+    pressure keys): (dimension 2, the equal-area size law, k_n = κ σ_yy in N/m)."""
+    g = section["grains"]
+    return 2, packing.SizeLaw.equal_area(g["diameter"], g["size_ratio"]), section["contact"]["kappa"] * section["pressure"]
+
+
 def _periodic_sim(scene, x, radius, length, model=None, theta=None):
     """Doubly periodic box of the scene's grains: disks without rotation, or polygons at angles ``theta``."""
     box = Box(np.zeros(2), np.asarray(length, dtype=float), periodic=(True, True))

@@ -76,7 +76,8 @@ def declare(config):
 SPEC = Scene(
     name=NAME, category=CATEGORY, scene=f"{_HERE}.scene:PlaneShear", keys=KEYS, runs=runs,
     hooks={"packing": f"{_HERE}.stages:packing", "shear": f"{_HERE}.stages:shear",
-           "fields": "micromacro.analysis.bulk:gap_profile", "steady_row": f"{_HERE}.stages:steady_row"},
+           "fields": "micromacro.analysis.bulk:gap_profile", "steady_row": f"{_HERE}.stages:steady_row",
+           "material": f"{_HERE}.scene:material"},
     fits=(Fit("mu_prime", "mu_I"), Fit("mu_e", "mu_I"), Fit("mu_star", "mu_I")),
     stages=declare,
 )

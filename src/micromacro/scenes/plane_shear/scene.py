@@ -123,6 +123,13 @@ def size_law(scene):
     return packing.SizeLaw.polydisperse(scene.d, scene.polydispersity)
 
 
+def material(section):
+    """S1's grains as another scene shears them (the rheometer; ``section``: this scene's grains, contact and
+    pressure keys): (dimension 2, the size law, k_n = κ P in N/m)."""
+    g = section["grains"]
+    return 2, packing.SizeLaw.polydisperse(g["diameter"], g["polydispersity"]), section["contact"]["kappa"] * section["pressure"]
+
+
 def sim_options(scene):
     """Time step, skin and guard of every S1 simulation."""
     return dict(n_c=scene.n_c, skin=scene.skin, max_overlap=scene.max_overlap)

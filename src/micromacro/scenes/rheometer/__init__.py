@@ -73,12 +73,28 @@ def runs(section):
     return grid + probe_runs(section, grid)
 
 
+def material_section(config, name, grid):
+    """The keys of a scene's config section that make material ``name`` (the rheometer's copy): the grains,
+    contact law, integration and (2D: k_n = κ P) pressure of scene ``grid['scene']`` (default: ``name``), with
+    the grid's ``contact`` values (a variant: the same grains with another μ) put over the scene's."""
+    from ...config import ConfigError
+    from .. import SCENES
+
+    scene = grid.get("scene", name)
+    if scene not in SCENES or "material" not in SCENES[scene].hooks:
+        raise ConfigError(f"rheometer.materials.{name}: {scene} is not a scene whose grains the rheometer can shear "
+                          "(name one with the scene key)")
+    section = config[scene]
+    out = {key: section[key] for key in ("grains", "contact", "integration", "pressure") if key in section}
+    out["contact"] = {**out["contact"], **grid.get("contact", {})}
+    out["scene"] = scene
+    return out
+
+
 def derive(config):
     """Copy each material's grains, contact law, integration and pressure from its scene's section."""
-    from .scene import material_section
-
     for name, grid in config[NAME]["materials"].items():
-        grid["properties"] = material_section(config, name)
+        grid["properties"] = material_section(config, name, grid)
 
 
 def check(section):
@@ -122,7 +138,8 @@ def declare(config):
     grid = {"scene": stage_params(config, NAME, "fits")}
     steady = {"table": "results/fits/rheometer/steady.csv"}
     fits = {"fits": "results/fits/rheometer/laws.json"}
-    scenes = {name: f"results/fits/{name}/steady.csv" for name in section["materials"]}
+    scenes = {name: f"results/fits/{name}/steady.csv" for name, grid in section["materials"].items()
+              if grid.get("scene", name) == name and not grid.get("contact")}  # a scene's own grains
     perf = [f"results/runs/rheometer/{r.name}.perf.json" for r in runs(section)]
     cost = {"cost": "results/fits/rheometer/cost.json"}
 
@@ -133,13 +150,14 @@ def declare(config):
         Stage("rheometer_fits", f"{_HERE}.stages:fits", fits, steady, grid),
         Stage("rheometer_cost", f"{_HERE}.stages:cost", cost, cost_inputs(section),
               {"scene": stage_params(config, NAME, "steady")}),
-        fig("rheo_mu_I", "mu_I", {**steady, **fits}),
+        fig("rheo_mu_I", "mu_I", {**steady, **fits}, grid),
         fig("rheo_phi_I", "phi_I", {**steady, **fits}),
+        fig("rheo_fabric", "fabric", {**steady, **fits}),
         fig("rheo_consistency", "consistency", {**steady, **fits, "scenes": list(scenes.values())}, grid),
         fig("rheo_cost_accuracy", "cost_accuracy", {**steady, **cost, "perf": perf}),
         table("rheometer_consistency", "micromacro.papers.seed000:consistency",
               {**steady, **fits, "scenes": list(scenes.values())}, CATEGORY, grid),
-        table("rheometer_vs_paper", "micromacro.papers.seed000:rheometer_vs_paper", {**steady, **fits}, CATEGORY),
+        table("rheometer_vs_paper", "micromacro.papers.seed000:rheometer_vs_paper", {**steady, **fits}, CATEGORY, grid),
     ]
 
 

@@ -10,14 +10,27 @@ import numpy as np
 from ...cg.average import block_stats
 
 
-def total_area(radius):
-    """Σ π r² (m², per unit thickness): the grains' area, of which φ is the share of the box."""
-    return np.pi * np.sum(np.asarray(radius) ** 2)
+def solid_volume(radius, dim):
+    """Σ π r² (dim 2, m² per unit thickness) or Σ 4π r³/3 (dim 3, m³) of grains of radii ``radius`` (m): the
+    grains' volume, of which φ is the share of the box."""
+    r = np.asarray(radius, float)
+    return float(np.pi * np.sum(r**2)) if dim == 2 else float(4.0 * np.pi / 3.0 * np.sum(r**3))
+
+
+def snapshot_volume(snapshot):
+    """:func:`solid_volume` of a snapshot's grains."""
+    return solid_volume(snapshot.radius, snapshot.x.shape[1])
+
+
+def without_probes(table):
+    """The rows of a steady table that are grid runs (an empty ``probe``, read back as NaN or "")."""
+    return table[table["probe"].isna() | (table["probe"].astype(str) == "")]
 
 
 def grid_rows(table, material):
     """The rows of a steady table of ``material``'s grid runs (the probes left out)."""
-    return table[(table["material"] == material) & (table["probe"].fillna("") == "")]
+    plain = without_probes(table)
+    return plain[plain["material"] == material]
 
 #: MSER batch size (White 1997's MSER-5).
 MSER_BATCH = 5
@@ -48,20 +61,22 @@ def mser(values, batch=MSER_BATCH):
     return int(np.argmin(scores)) * batch
 
 
-def _phi(series, grain_area):
-    return grain_area / (np.asarray(series["Lx"], float) * np.asarray(series["Ly"], float))
+def _phi(series, grain_volume):
+    """φ of every series sample: the grains' volume over the box's, L_x L_y (L_z)."""
+    box = np.asarray(series["Lx"], float) * np.asarray(series["Ly"], float)
+    return grain_volume / (box * np.asarray(series["Lz"], float) if "Lz" in series else box)
 
 
-def transient_end(series, grain_area):
+def transient_end(series, grain_volume):
     """First steady sample: the latest of the MSER truncations of μ = −σ_xy/σ_yy, of φ and of σ_yy (the
     barostat's approach to p)."""
     syy = np.asarray(series["syy"], float)
     mu = -np.asarray(series["sxy"], float) / syy
-    return max(mser(mu), mser(_phi(series, grain_area)), mser(syy))
+    return max(mser(mu), mser(_phi(series, grain_volume)), mser(syy))
 
 
-def _window(series, grain_area):
-    k = transient_end(series, grain_area)
+def _window(series, grain_volume):
+    k = transient_end(series, grain_volume)
     return {name: np.asarray(values)[k:] for name, values in series.items()}, k
 
 
@@ -78,20 +93,20 @@ def _window_mu(series, win, n_blocks):
     return (*_mu(win, n_blocks), float(np.ptp(strain(series)[-win["t"].size:])))
 
 
-def mu_error(series, grain_area, n_blocks):
+def mu_error(series, grain_volume, n_blocks):
     """(μ, its block standard error, window strain) of the record after its transient."""
-    return _window_mu(series, _window(series, grain_area)[0], n_blocks)
+    return _window_mu(series, _window(series, grain_volume)[0], n_blocks)
 
 
 #: A run's mean σ_yy must be within 3 standard errors plus this fraction of p before it may stop.
 SERVO_TOLERANCE = 0.02
 
 
-def precise_enough(series, grain_area, n_blocks, target, min_window, pressure):
+def precise_enough(series, grain_volume, n_blocks, target, min_window, pressure):
     """Whether a run may stop: its steady window spans ``min_window`` strain units, μ's relative standard
     error is at most ``target``, and the barostat holds σ_yy at ``pressure`` (|⟨σ_yy⟩/p − 1| ≤ 3σ +
     :data:`SERVO_TOLERANCE`: a loose start still being compressed is not steady, whatever MSER says)."""
-    win, _ = _window(series, grain_area)
+    win, _ = _window(series, grain_volume)
     mu, err, window = _window_mu(series, win, n_blocks)
     if not (window >= min_window and np.isfinite(err) and err <= target * abs(mu)):
         return False
@@ -105,7 +120,7 @@ def steady_state(series, snapshots, material, pstar, n_blocks):
     Returns
     -------
     dict
-        ``p`` (N/m, ⟨σ_yy⟩), ``pstar`` = p/k_n, ``I`` = ⟨γ̇⟩ d/sqrt(p/ρ) (seed 000, mean diameter d),
+        ``p`` (⟨σ_yy⟩: N/m in 2D, Pa in 3D), ``pstar`` = p/k_n (2D) or p⟨D⟩/k_n (3D), ``I`` = ⟨γ̇⟩ d/sqrt(p/ρ) (seed 000, mean diameter d),
         ``mu`` = −⟨σ_xy⟩/⟨σ_yy⟩, ``delta`` = (σ_xx − σ_yy)/(2σ_yy) (seed 004 eq. 5), ``phi``, ``Z``
         (contacts per grain, 2 N_c/N), each with ``*_err``; ``z_star`` (rattlers removed) and
         ``F_dev`` (deviator of the contact fabric) from the window's snapshots; ``servo_bias`` =
@@ -113,18 +128,18 @@ def steady_state(series, snapshots, material, pstar, n_blocks):
     """
     from ...micro import coordination, deviatoric_fabric, fabric_tensor
 
-    area = total_area(snapshots[0].radius)
-    win, k = _window(series, area)
+    volume = snapshot_volume(snapshots[0])
+    win, k = _window(series, volume)
     gam = strain(series)
     p_set = material.pressure(pstar)
 
     def derive(m):
         sxx, sxy, syy, rate, phi, z = m
-        return np.array([syy, syy / material.kn, rate * material.d / np.sqrt(syy / material.density), -sxy / syy,
+        return np.array([syy, syy / material.modulus, rate * material.d / np.sqrt(syy / material.density), -sxy / syy,
                          (sxx - syy) / (2 * syy), phi, z, syy / p_set - 1.0])
 
     n = len(snapshots[0].radius)
-    samples = np.column_stack([win["sxx"], win["sxy"], win["syy"], win["gamma_dot"], _phi(win, area),
+    samples = np.column_stack([win["sxx"], win["sxy"], win["syy"], win["gamma_dot"], _phi(win, volume),
                                2.0 * np.asarray(win["n_contacts"], float) / n])
     value, err = block_stats(samples, derive, n_blocks)
     row = {}
@@ -156,7 +171,7 @@ def profile_linearity(profile, gamma_dot):
     return {"profile_slope": float(b / gamma_dot), "profile_rms": rms}
 
 
-def error_against_window(series, grain_area, n_blocks, fractions=(0.125, 0.25, 0.5, 1.0)):
+def error_against_window(series, grain_volume, n_blocks, fractions=(0.125, 0.25, 0.5, 1.0)):
     """μ and its block error from the first ``fraction`` of a run's steady window, for each fraction, with the
     share of the run's samples (hence of its cost) up to that point: the cost of precision along one run.
 
@@ -165,7 +180,7 @@ def error_against_window(series, grain_area, n_blocks, fractions=(0.125, 0.25, 0
     list of dict
         ``fraction``, ``cost_share``, ``window_strain``, ``mu``, ``mu_err``.
     """
-    k = transient_end(series, grain_area)
+    k = transient_end(series, grain_volume)
     n = len(series["t"])
     gam = strain(series)
     out = []

@@ -18,14 +18,17 @@ def _material(cfg, name):
 
 
 def packing(cfg, rng, logger, name):
-    """A material's loose start (:func:`.scene.loose_start`): the packing ``<material>`` has ``grains`` grains,
-    ``<material>_N<n>`` (a box-size probe) n grains."""
+    """A material's loose start (:func:`.scene.loose_start`): the packing ``<material>`` has ``grains`` grains
+    (the material's own, or the section's), ``<material>_N<n>`` (a box-size probe) n grains; the start's solid
+    fraction is the material's ``start_fraction`` or the section's."""
     material, _, size = name.partition("_N")
-    n = int(size) if size else cfg["grains"]
-    snap = sc.loose_start(_material(cfg, material), n, cfg["start_fraction"], rng)
-    logger.info("%s: %d grains placed at random in a %.4g x %.4g m box (solid fraction %g)", material, n,
-                *snap.box_hi, cfg["start_fraction"])
-    return snap, {"steps": 0, "n_grains": n, "solid_fraction": cfg["start_fraction"]}
+    grid = cfg["materials"][material]
+    n = int(size) if size else grid.get("grains", cfg["grains"])
+    fraction = grid.get("start_fraction", cfg["start_fraction"])
+    snap = sc.loose_start(_material(cfg, material), n, fraction, rng)
+    logger.info("%s: %d grains placed at random in a %s m box (solid fraction %g)", material, n,
+                " x ".join(f"{L:.4g}" for L in snap.box_hi), fraction)
+    return snap, {"steps": 0, "n_grains": n, "solid_fraction": fraction}
 
 
 def _schedule(material, pstar, inertial, sim, cfg, every):
@@ -52,18 +55,18 @@ def shear(cfg, run, start, logger, checkpoint):
     per_strain, series_every, snap_every, total = _schedule(material, pstar, inertial, sim, cfg, control.every)
     precision = cfg["precision"]
     target = precision["target"] if inertial >= precision["slow_below"] else precision["slow_target"]
-    grain_area = an.total_area(start.radius)
+    grain_volume = an.snapshot_volume(start)
     label = f"rheometer {run['material']} p*={pstar:g} I={inertial:g}" + (f" probe {run['probe']}" if "probe" in run else "")
     logger.info("%s: %d grains, dt = t_c/%g, %.0f steps per strain unit, at most %d steps; target: sigma(mu)/mu <= %g",
                 label, sim.n, sim.t_c / sim.dt, per_strain, total, target)
 
     def stop(series):
-        return an.precise_enough(series, grain_area, cfg["blocks"], target, precision["min_window"],
+        return an.precise_enough(series, grain_volume, cfg["blocks"], target, precision["min_window"],
                                  material.pressure(pstar))
 
     out = drive(sim, total, series_every, snap_every, sc.series_sample, Progress(logger, label, total, sim.n),
                 checkpoint=checkpoint, key=config_hash([cfg, run, label]), control=control, stop=stop)
-    mu, err, window = an.mu_error(out.series, grain_area, cfg["blocks"])
+    mu, err, window = an.mu_error(out.series, grain_volume, cfg["blocks"])
     logger.info("%s: stopped at step %d (strain %.3g): mu = %.5g +- %.2g over a window of %.3g strain units",
                 label, out.sim.step, an.strain(out.series)[-1], mu, err, window)
     stats = dict(material=run["material"], pstar_nominal=pstar, inertial_nominal=inertial, dt=sim.dt, t_c=sim.t_c,
@@ -92,7 +95,8 @@ def steady_row(scene, meta, fields, snapshots, series, t_from, cfg):
     homogeneity of its velocity profile (:func:`.analysis.profile_linearity`)."""
     run = meta["params"]["run"]
     material = scene.materials[run["material"]]
-    row = {"material": run["material"], "frictional": int(material.frictional), "probe": run.get("probe", ""),
+    row = {"material": run["material"], "dim": material.dim, "frictional": int(material.frictional),
+           "probe": run.get("probe", ""),
            "pstar_nominal": run["pstar"], "I_nominal": run["inertial"]}
     row.update(an.steady_state(series, snapshots, material, run["pstar"], cfg["blocks"]))
     row.update(an.profile_linearity(fields, float(np.mean(series["gamma_dot"][-row["samples"]:]))))
@@ -128,9 +132,9 @@ def cost(inputs, outputs, params, wildcards, log=None, threads=1):
     for kind, runs in (("window", inputs["runs"]), ("size", inputs["sizes"])):
         for run_path in runs:
             series = runfile.read_series(run_path)
-            radius = runfile.read_last_snapshot(run_path).radius
-            points = an.error_against_window(series, an.total_area(radius), blocks,
+            last = runfile.read_last_snapshot(run_path)
+            points = an.error_against_window(series, an.snapshot_volume(last), blocks,
                                              (0.125, 0.25, 0.5, 1.0) if kind == "window" else (1.0,))
             records.append({"kind": kind, "run": Path(run_path).stem, "params": read_provenance(run_path)["params"]["run"],
-                            "grains": int(radius.size), "points": points})
+                            "grains": int(last.n), "points": points})
     write_json(outputs["cost"], {"provenance": provenance(params), "records": records})

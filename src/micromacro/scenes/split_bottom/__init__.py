@@ -90,6 +90,7 @@ def declare(config):
 SPEC = Scene(
     name=NAME, category=CATEGORY, scene=f"{_HERE}.scene:SplitBottom", keys=KEYS, runs=runs,
     hooks={"packing": f"{_HERE}.stages:packing", "shear": f"{_HERE}.stages:shear",
-           "fields": f"{_HERE}.stages:fields", "steady_row": f"{_HERE}.stages:steady_row"},
+           "fields": f"{_HERE}.stages:fields", "steady_row": f"{_HERE}.stages:steady_row",
+           "material": f"{_HERE}.scene:material"},
     fits=(), stages=declare, check=check, derive=derive,
 )

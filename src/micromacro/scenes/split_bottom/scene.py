@@ -76,6 +76,13 @@ def size_law(d, ratio):
     return packing.SizeLaw.polydisperse(d, (ratio - 1.0) / (ratio + 1.0))
 
 
+def material(section):
+    """The cell's spheres as another scene shears them (the rheometer; ``section``: this scene's grains and
+    contact keys): (dimension 3, :func:`size_law`, k_n in N/m)."""
+    g = section["grains"]
+    return 3, size_law(g["diameter"], g["size_ratio"]), section["contact"]["kn"]
+
+
 @dataclass(frozen=True)
 class SplitBottom:
     """Resolved S3 parameters in SI units (lengths m, masses kg, times s); see the module docstring.

@@ -148,6 +148,7 @@ def stress_summary(scene, fields, rows, window, cfg):
     scalars = {"mu_macro": float(mu), "mu_macro_err": float(mu_err), "sigmaD_over_tau": float(ratio),
                "sigmaD_over_tau_err": float(ratio_err), "band_cells": int(mask.sum()),
                "I_band_median": float(np.median(cells["inertial"][mask])) if mask.any() else np.nan,
+               "pstar_band_median": float(np.median(cells["p"][mask]) * scene.d / scene.kn) if mask.any() else np.nan,
                "I_band_max": float(np.max(cells["inertial"][mask])) if mask.any() else np.nan,
                "lambda_sigma_band": float(np.median(cells["lambda_sigma"][mask])) if mask.any() else np.nan,
                "tilt_band_deg": float(np.degrees(np.median(cells["tilt"][mask]))) if mask.any() else np.nan,
