@@ -163,30 +163,68 @@ def fig05_nu_I(table, fits, rcp, out):
     save(fig, out)
 
 
-def _draw_network(ax, snap):
-    """Grains (rattlers light grey, walls yellow) and force segments centre → contact point, width ∝ f_n."""
-    from matplotlib.collections import LineCollection, PatchCollection
-    from matplotlib.patches import Circle
-
-    from ..micro import rattlers
-
-    ratt = rattlers(snap, rule="no_contact")
-    colours = np.where(snap.group >= 0, "#e8d44d", np.where(ratt, "0.85", "0.6"))
-    ax.add_collection(PatchCollection([Circle(p, r) for p, r in zip(snap.x, snap.radius)], facecolors=colours,
-                                      edgecolors="none"))
-    c = snap.contacts
-    keep = c.fn > 0
-    fn = c.fn[keep]
-    xi, xj = snap.x[c.i[keep]], snap.x[c.i[keep]] + c.branch[keep]
-    point = xi + (xj - xi) * snap.radius[c.i[keep], None] / (snap.radius[c.i[keep]] + snap.radius[c.j[keep]])[:, None]
-    segments = np.concatenate([np.stack([xi, point], 1), np.stack([xj, point], 1)])
-    widths = np.tile(0.7 * fn / fn.mean(), 2) if fn.size else []
-    ax.add_collection(LineCollection(segments, linewidths=widths, colors="C3"))
+def frame(ax, snap):
+    """The cell's width and the grains' height span, equal aspect, no ticks."""
     ax.set_xlim(snap.box_lo[0], snap.box_hi[0])
     ax.set_ylim(snap.x[:, 1].min() - snap.radius.max(), snap.x[:, 1].max() + snap.radius.max())
     ax.set_aspect("equal")
     ax.set_xticks([])
     ax.set_yticks([])
+
+
+def draw_grains(ax, snap, colours):
+    """The grains of ``snap`` filled with ``colours`` (one per grain): pentagons from their orientations, disks
+    as circles."""
+    from matplotlib.collections import EllipseCollection, PolyCollection
+
+    from ..dem.shapes import vertices
+
+    if "sides" in snap.extra:
+        ax.add_collection(PolyCollection(vertices(snap.x, snap.extra["theta"], snap.radius, int(snap.extra["sides"])),
+                                         facecolors=colours, edgecolors="0.35", linewidths=0.15))
+    else:
+        d = 2.0 * snap.radius
+        ax.add_collection(EllipseCollection(d, d, np.zeros(snap.n), units="xy", offsets=snap.x,
+                                            offset_transform=ax.transData, facecolors=colours, edgecolors="0.35",
+                                            linewidths=0.15))
+
+
+def _arms(snap):
+    """Segments [2c, 2, 2] from each contact's grain centres to its contact point (the j side through the
+    pair's image, ``x_i + branch``; wall contacts have the i side only), and the contact of each segment."""
+    c = snap.contacts
+    xi = snap.x[c.i]
+    to_point = c.point - xi
+    length = snap.box_hi[0] - snap.box_lo[0]
+    to_point[:, 0] -= length * np.round(to_point[:, 0] / length)  # the wrapped point, in i's image
+    pair = np.flatnonzero(c.j >= 0)
+    starts = np.concatenate([xi, (xi + c.branch)[pair]])
+    ends = np.concatenate([xi + to_point, (xi + to_point)[pair]])
+    return np.stack([starts, ends], 1), np.concatenate([np.arange(len(c)), pair])
+
+
+def rattlers_of(snap):
+    """Free grains with no contact at all (bool [n]; :func:`micromacro.micro.rattlers`, rule ``no_contact``)."""
+    from ..micro import rattlers
+
+    return rattlers(snap, rule="no_contact") & (snap.group < 0)
+
+
+def draw_network(ax, snap, weighted):
+    """Grains (walls yellow, rattlers light grey) and the contact network as red segments from the centres to
+    the contact points (fig. 6), their widths proportional to the contact force where ``weighted`` (fig. 8)."""
+    from matplotlib.collections import LineCollection
+
+    colours = np.where(snap.group >= 0, "#e8d44d", np.where(rattlers_of(snap), "0.8", "white"))
+    draw_grains(ax, snap, list(colours))
+    segments, contact = _arms(snap)
+    if weighted:
+        f = np.linalg.norm(snap.contacts.force, axis=1)
+        widths = 1.2 * f[contact] / max(f.mean(), np.finfo(float).tiny)
+    else:
+        widths = 0.4
+    ax.add_collection(LineCollection(segments, linewidths=widths, colors="r"))
+    frame(ax, snap)
 
 
 def fig06_network(runs, out):
@@ -198,9 +236,9 @@ def fig06_network(runs, out):
     fig, axes = new_figure(1, 2, width=3.0, height=3.4)
     for ax, path in zip(axes[0], chosen):
         snap = runfile.read_snapshots(path)[-1]
-        _draw_network(ax, snap)
+        draw_network(ax, snap, weighted=True)
         ax.set_title(f"nominal $I$ = {_nominal(path):g}", fontsize=7)
-    _title(fig, "S2 contact networks (seed 004 fig. 6): rattlers light grey, walls yellow, red ∝ $f_n$")
+    _title(fig, "S2 contact networks (seed 004 fig. 6): rattlers light grey, walls yellow, red width ∝ $|f|$")
     save(fig, out)
 
 

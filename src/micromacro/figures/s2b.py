@@ -233,12 +233,48 @@ def cost_accuracy(table, perf, extrapolation, out):
                      nu0=seed004.PENTAGON_NU["nu0"])
 
 
+def _nearest_run(paths, inertial):
+    """The run of ``paths`` whose nominal I is nearest ``inertial`` in log I."""
+    return min(paths, key=lambda p: abs(np.log(s2._nominal(p) / inertial)))
+
+
+def fig06_contact_network(runs, out, disks=None):
+    """The contact network in the last snapshot of S2's disks at I ≈ 0.1 and of the pentagons at I ≈ 0.25
+    (seed 004 fig. 6; the pentagons' run nearest in log I where the grid stops short): rattlers light grey,
+    red segments join the centres to the contact points."""
+    from ..io import runfile
+
+    panels = ([(_nearest_run(disks, 0.1), "disks")] if disks else []) + [(_nearest_run(runs, 0.25), "pentagons")]
+    fig, axes = new_figure(1, len(panels), width=3.0, height=3.4)
+    for ax, (path, kind) in zip(axes[0], panels):
+        snap = runfile.read_last_snapshot(path)
+        s2.draw_network(ax, snap, weighted=False)
+        ax.set_title(f"{kind}, nominal $I$ = {s2._nominal(path):g}: rattlers {np.mean(s2.rattlers_of(snap)[snap.group < 0]):.0%}",
+                     fontsize=6)
+    s2._title(fig, "S2b contact networks (seed 004 fig. 6): centre-to-contact segments red, rattlers grey")
+    save(fig, out)
+
+
+def fig08_force_network(runs, out):
+    """The force network of the pentagons in the last snapshot at the smallest and the largest nominal I (seed
+    004 fig. 8): segments from the centres to the contact points, widths proportional to the contact force
+    (1.2 points at the snapshot's mean force)."""
+    from ..io import runfile
+
+    paths = sorted(runs, key=s2._nominal)
+    fig, axes = new_figure(1, 2, width=3.0, height=3.4)
+    for ax, path in zip(axes[0], (paths[0], paths[-1])):
+        s2.draw_network(ax, runfile.read_last_snapshot(path), weighted=True)
+        ax.set_title(f"nominal $I$ = {s2._nominal(path):g}", fontsize=6)
+    s2._title(fig, "S2b force networks (seed 004 fig. 8): width proportional to the contact force")
+    save(fig, out)
+
+
 def _draw_clusters(ax, snap):
     """Pentagons (walls yellow, grains in no cluster grey, each side–side cluster in a colour of its own) and
     their side–side bonds as red segments joining the centres (fig. 14)."""
-    from matplotlib.collections import LineCollection, PolyCollection
+    from matplotlib.collections import LineCollection
 
-    from ..dem.shapes import vertices
     from ..scenes.inertial_shear.analysis import side_side_clusters
 
     free = snap.group < 0
@@ -248,18 +284,13 @@ def _draw_clusters(ax, snap):
     palette = ("#2ca02c", "#ff7f0e", "#9467bd", "#c41e3a")
     colours = [("#e8d44d" if g >= 0 else "0.75" if k < 0 else palette[k % len(palette)])
                for g, k in zip(snap.group, label)]
-    ax.add_collection(PolyCollection(vertices(snap.x, snap.extra["theta"], snap.radius, int(snap.extra["sides"])),
-                                     facecolors=colours, edgecolors="none"))
+    s2.draw_grains(ax, snap, colours)
     c = snap.contacts
     j = np.maximum(c.j, 0)
     bond = (label[c.i] >= 0) & (c.j >= 0) & (label[j] == label[c.i]) & free[j]
     xi = snap.x[c.i[bond]]
     ax.add_collection(LineCollection(np.stack([xi, xi + c.branch[bond]], 1), linewidths=0.8, colors="r"))
-    ax.set_xlim(snap.box_lo[0], snap.box_hi[0])
-    ax.set_ylim(snap.x[:, 1].min() - snap.radius.max(), snap.x[:, 1].max() + snap.radius.max())
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
+    s2.frame(ax, snap)
     return cl
 
 

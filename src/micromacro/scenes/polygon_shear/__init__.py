@@ -31,6 +31,9 @@ def declare(config):
     disks = ({"disks": "results/fits/inertial_shear/steady.csv", "disk_fits": "results/fits/inertial_shear/fits.json"}
              if config["inertial_shear"]["enabled"] else {})
     table_only = {"table": steady["table"]}
+    own_runs = {"runs": [f"results/runs/{NAME}/{r.name}.h5" for r in runs(config[NAME])]}
+    disk_runs = ({"disks": [f"results/runs/inertial_shear/{r.name}.h5" for r in runs(config["inertial_shear"])]}
+                 if config["inertial_shear"]["enabled"] else {})
 
     def fig(name, draw, inputs):
         return figure(name, f"micromacro.figures.s2b:{draw}", inputs, CATEGORY)
@@ -40,13 +43,14 @@ def declare(config):
         fig("s2b_fig03_delta", "fig03_delta", {**table_only, **disks}),
         fig("s2b_fig04_mu_I", "fig04_mu_I", {**steady, **disks}),
         fig("s2b_fig05_nu_I", "fig05_nu_I", {**steady, **rcp, **disks}),
+        fig("s2b_fig06_contact_network", "fig06_contact_network", {**own_runs, **disk_runs}),
         fig("s2b_fig07_connectivity", "fig07_connectivity", table_only),
+        fig("s2b_fig08_force_network", "fig08_force_network", own_runs),
         fig("s2b_fig09_polar", "fig09_polar", {"polar": f"results/fits/{NAME}/polar.json"}),
         fig("s2b_fig11_anisotropy", "fig11_anisotropy", {**table_only, **disks}),
         fig("s2b_fig12_side_side", "fig12_side_side", table_only),
         fig("s2b_fig13_partial_friction", "fig13_partial_friction", table_only),
-        fig("s2b_fig14_clusters", "fig14_clusters",
-            {"runs": [f"results/runs/{NAME}/{r.name}.h5" for r in runs(config[NAME])]}),
+        fig("s2b_fig14_clusters", "fig14_clusters", own_runs),
         fig("s2b_fig15_clusters", "fig15_clusters", table_only),
         fig("s2b_cost_accuracy", "cost_accuracy",
             {**table_only, "perf": [f"results/runs/{NAME}/{r.name}.perf.json" for r in runs(config[NAME])],
