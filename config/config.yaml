@@ -2,6 +2,7 @@
 # Keys, types, ranges and defaults: config/schema.yaml (validated at load).
 seed: 20261212            # master seed of every random draw (packings)
 threads: 2                # NUMBA_NUM_THREADS of each simulation rule; results do not depend on it
+work_chunks: 2            # work split of each run's kernels: at most 2 threads per run (results depend on it)
 
 plane_shear:              # scene S1: 2D plane shear of frictional disks (seed 002)
   enabled: true           # build its figures and tables in `rule all`

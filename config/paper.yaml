@@ -3,6 +3,7 @@
 # About 1e11 particle-steps per velocity (REFERENCE "Cost of the papers' runs").
 seed: 20261212            # master seed
 threads: 2                # threads per simulation job (results do not depend on it)
+work_chunks: 8            # work split of each run: up to 8 threads per run (S3's jobs ask 8)
 
 plane_shear:              # scene S1 as published
   enabled: true           # build its figures

@@ -120,6 +120,12 @@ properties:
     minimum: 1
     default: 2
     description: Threads per simulation rule (NUMBA_NUM_THREADS); results do not depend on it.
+  work_chunks:
+    type: integer
+    minimum: 1
+    maximum: 256
+    default: 2
+    description: "Work chunks of every shear run's parallel kernels (micromacro.kernels.work_chunks): a run uses at most this many threads; the bytes of its trajectory depend on this number, never on the threads it is given."
   plane_shear:
     type: object
     additionalProperties: false

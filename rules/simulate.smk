@@ -10,6 +10,7 @@ rule run:
     params:
         scene=scene_params("run"),
         run=run_params,
+        chunks=config["work_chunks"],
     log:
         "results/logs/runs/{scene}/{run}.log",
     benchmark:

@@ -1,4 +1,5 @@
-"""Determinism: bitwise identical trajectories for 1 and 2 threads; checkpoint/resume is exact."""
+"""Determinism: bitwise identical trajectories for any thread count at a fixed number of work chunks;
+checkpoint/resume is exact."""
 import os
 import subprocess
 import sys
@@ -17,8 +18,10 @@ out = []
 for dim in (2, 3):
     x, r, L = d[f"x{dim}"], d[f"r{dim}"], d[f"L{dim}"]
     v = np.random.default_rng(0).normal(0, 1, x.shape)
+    chunks = None if sys.argv[2] == "default" else int(sys.argv[2])
     sim = Simulation(Particles.create(x, r, 1.0, v=v), Box(np.zeros(dim), L, (True,) * dim, le_rate=1.0),
-                     ContactModel(1e4), max_overlap=0.5)
+                     ContactModel(1e4), max_overlap=0.5, chunks=chunks)
+    assert sim.chunks == (2 if chunks is None else chunks)
     sim.parallel = True  # exercise the threaded path even for this small system
     sim.run(200, every=100)
     st = sim.get_state()
@@ -31,19 +34,24 @@ print(numba.get_num_threads(), " ".join(out))
 '''
 
 
-def test_one_and_two_threads_bitwise(tmp_path, packing2d, packing3d):
+def test_bitwise_for_any_thread_count_at_fixed_chunks(tmp_path, packing2d, packing3d):
+    """The default 2 chunks at 1 and 2 threads, and 4 chunks at 1 and 3 threads (a thread count that does
+    not divide the chunks): each pair of trajectories is bitwise identical, and its checkpoint with it."""
     f = tmp_path / "pk.npz"
     np.savez(f, x2=packing2d[0], r2=packing2d[1], L2=packing2d[2], x3=packing3d[0], r3=packing3d[1], L3=packing3d[2])
     script = tmp_path / "run.py"
     script.write_text(SCRIPT)
-    res = []
-    for nt in ("1", "2"):
+    res = {}
+    for chunks, nt in (("default", "1"), ("default", "2"), ("4", "1"), ("4", "3")):
         env = dict(os.environ, NUMBA_NUM_THREADS=nt)
-        out = subprocess.run([sys.executable, str(script), str(f)], env=env, capture_output=True, text=True, timeout=300)
+        out = subprocess.run([sys.executable, str(script), str(f), chunks], env=env, capture_output=True, text=True,
+                             timeout=300)
         assert out.returncode == 0, out.stderr
-        res.append(out.stdout.split())
-    assert res[0][0] == "1" and res[1][0] == "2"
-    assert res[0][1:] == res[1][1:]
+        threads, *hashes = out.stdout.split()
+        assert threads == nt
+        res.setdefault(chunks, []).append(hashes)
+    assert res["default"][0] == res["default"][1]
+    assert res["4"][0] == res["4"][1]
 
 
 def _state_equal(a, b):
@@ -88,3 +96,16 @@ def test_checkpoint_resume_bitwise(packing2d, walls):
     resumed.run(350, every=70)
     _state_equal(ref.get_state(), resumed.get_state())
     assert ref.step == resumed.step == 600
+
+
+def test_work_chunks_come_from_the_run_and_survive_a_resume(packing2d):
+    from micromacro.kernels import chunks_of_runs, work_chunks
+
+    x, r, L = packing2d
+    with chunks_of_runs(3):
+        sim = Simulation(Particles.create(x, r, 1.0), Box((0, 0), L, (True, True), le_rate=0.5), ContactModel(1e4))
+    assert sim.chunks == 3 and work_chunks() == 2  # the default outside
+    sim.run(20)
+    assert Simulation.from_state(sim.get_state()).chunks == 3
+    with pytest.raises(ValueError, match="work chunks"):
+        chunks_of_runs(0)

@@ -61,7 +61,6 @@ cached on disk under ``NUMBA_CACHE_DIR/dem-<hash of the engine's sources>`` (num
 only the source file of each entry point, not the modules whose functions it inlined).
 """
 import hashlib as _hashlib
-import os as _os
 from pathlib import Path as _Path
 
 import numba as _numba

@@ -26,19 +26,19 @@ from micromacro.dem.guard import BLOWUP, OK, OUTSIDE, OVERFLOW, OVERLAP
 from micromacro.dem.integrate import (FLAG_BLOWUP, finish_step, finish_step_serial, first_half, first_half_serial,
                                       glued_members, move_glued)
 from micromacro.dem.neighbours import build_list, offset_at, sort_and_extract
-from micromacro.kernels import N_CHUNKS, jit
+from micromacro.kernels import jit
 
-#: Work buffers: ``fbuf`` [N_CHUNKS, n, dim], ``tbuf`` [N_CHUNKS, n, dr] (zero between steps),
-#: ``ovp``, ``ovf``, ``dmax`` float64[N_CHUNKS], ``flags`` int64[N_CHUNKS].
+#: Work buffers: ``fbuf`` [chunks, n, dim], ``tbuf`` [chunks, n, dr] (zero between steps),
+#: ``ovp``, ``ovf``, ``dmax`` float64[chunks], ``flags`` int64[chunks].
 Bufs = namedtuple("Bufs", "fbuf tbuf ovp ovf dmax flags")
 #: Model: ``ids`` int64[5] slot ids, ``par`` float64[N_PAR], ``grav`` float64[dim], ``nv`` the polygons'
 #: sides (0: disks and spheres).
 Model = namedtuple("Model", "ids par grav nv")
 
 
-def allocate_bufs(n, dim, dr):
-    return Bufs(np.zeros((N_CHUNKS, n, dim)), np.zeros((N_CHUNKS, n, dr)), np.zeros(N_CHUNKS), np.zeros(N_CHUNKS),
-                np.zeros(N_CHUNKS), np.zeros(N_CHUNKS, np.int64))
+def allocate_bufs(n, dim, dr, chunks):
+    return Bufs(np.zeros((chunks, n, dim)), np.zeros((chunks, n, dr)), np.zeros(chunks), np.zeros(chunks),
+                np.zeros(chunks), np.zeros(chunks, np.int64))
 
 
 @jit()
@@ -85,7 +85,7 @@ def forces_and_kick(ps, box, nl, ws, fl, mdl, bufs, t, dt, hdt, record, par_=Fal
     reduce_parts(fl.tpart, fl.torque)
     servo_kick(ws, hdt)
     m = -np.inf
-    for c in range(N_CHUNKS):
+    for c in range(bufs.ovp.shape[0]):
         m = max(m, bufs.ovp[c], bufs.ovf[c])
     return m
 
@@ -102,7 +102,7 @@ def rebuild(ps, box, nl, fl, ws, t):
 def _flags(bufs):
     bad = 0
     m = 0.0
-    for c in range(N_CHUNKS):
+    for c in range(bufs.flags.shape[0]):
         if bufs.flags[c] != 0 and bad == 0:
             bad = bufs.flags[c]
         m = max(m, bufs.dmax[c])
@@ -181,7 +181,7 @@ def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record
         record = record_last and last
         _forces(par_, ps, nl, box, mdl, bufs, pair_offset(box, nl, clock[0]), dt, record)
         m = -np.inf
-        for c in range(N_CHUNKS):
+        for c in range(bufs.ovp.shape[0]):
             m = max(m, bufs.ovp[c])
         if m > 0.0:
             ctr[1] = OVERLAP
@@ -193,7 +193,7 @@ def run_chunk(ps, box, nl, ws, fl, mdl, bufs, clock, ctr, nsteps, resume, record
         reduce_parts(fl.part, fl.force)
         reduce_parts(fl.tpart, fl.torque)
         servo_kick(ws, hdt)
-        for c in range(N_CHUNKS):
+        for c in range(bufs.ovf.shape[0]):
             m = max(m, bufs.ovf[c])
         if m > 0.0:
             ctr[1] = OVERLAP

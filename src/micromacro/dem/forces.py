@@ -1,11 +1,12 @@
 """Pair-force loop over the half Verlet list, split into fixed chunks for race-free threads.
 
-This module owns the hot loop. The half list (pairs ``i < j``) is cut into ``N_CHUNKS`` ranges
+This module owns the hot loop. The half list (pairs ``i < j``) is cut into the run's number of work
+chunks (a :class:`~micromacro.dem.Simulation` setting, :data:`micromacro.kernels.N_CHUNKS` = 2 by default)
 of owners ``i`` holding equal numbers of pairs (:func:`micromacro.dem.neighbours.build_list`);
 chunk ``c`` accumulates into its own buffers ``fbuf[c]`` [n, dim] and ``tbuf[c]`` [n, dr], which
 :func:`micromacro.dem.integrate.second_half` merges in chunk order. The work split does not
-depend on the number of threads, so the bytes of every trajectory are the same for
-``NUMBA_NUM_THREADS=1`` and ``2``. Separate 2D and 3D loops exist because the tangential spring
+depend on the number of threads (a run uses at most as many threads as it has chunks), so the bytes
+of every trajectory are the same for any ``NUMBA_NUM_THREADS``. Separate 2D and 3D loops exist because the tangential spring
 (scalar vs vector) and the torque (scalar vs vector) differ; geometry, images and the law's
 slots are shared (:mod:`micromacro.dem.space`, :mod:`micromacro.dem.contacts`).
 
@@ -31,7 +32,7 @@ from micromacro.dem.integrate import dashpot_velocities
 from micromacro.dem.polygons import N_Q, Q_D, Q_NX, Q_NY, Q_PX, Q_PY, pair_points
 from micromacro.dem.shapes import polygon_constants
 from micromacro.dem.space import G_COS, G_SIN, G_WEDGE, rot_z
-from micromacro.kernels import N_CHUNKS, jit
+from micromacro.kernels import jit
 
 
 @jit(**HOT)
@@ -39,7 +40,7 @@ def _pairs_2d(c, ps, nl, box, model, par, fb, tb, off, dt, record):
     U = box.geo[1]
     rot = ps.om.shape[1] > 0
     hd = nl.hist.shape[1]
-    lx, ly, lz = box.L[0], box.L[1], box.L[2]
+    lx, ly = box.L[0], box.L[1]
     ids, pr = as_tuples(model, par)
     mo = box.geo[3]
     ovmax = -np.inf
@@ -413,25 +414,25 @@ def pair_forces(ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax, nv)
 
     Parameters
     ----------
-    fbuf : ndarray [N_CHUNKS, n, dim]
-    tbuf : ndarray [N_CHUNKS, n, dr]
+    fbuf : ndarray [chunks, n, dim]
+    tbuf : ndarray [chunks, n, dr]
     off : float
         Lees–Edwards shift now, continued from its value at the last build (not reduced mod
         L_x: each pair's stored image code ``nl.sh`` was computed with the shift at the build).
     record : bool
         Also store each pair's force (by i on j) in ``nl.pf``.
-    ovmax : ndarray [N_CHUNKS]
+    ovmax : ndarray [chunks]
         Out: largest excess overlap ``delta - max_overlap (r_i + r_j)`` of each chunk (> 0: the
         guard stops the run; -inf without contacts; polygons: the largest vertex depth).
     nv : int
         Sides of the polygons, 0 for disks and spheres.
     """
-    for c in prange(N_CHUNKS):
+    for c in prange(fbuf.shape[0]):
         _pair_chunk(c, ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax, nv)
 
 
 @jit()
 def pair_forces_serial(ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax, nv):
     """:func:`pair_forces` on the calling thread (same chunks, same bytes; no thread start-up)."""
-    for c in range(N_CHUNKS):
+    for c in range(fbuf.shape[0]):
         _pair_chunk(c, ps, nl, box, model, par, fbuf, tbuf, off, dt, record, ovmax, nv)

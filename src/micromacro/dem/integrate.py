@@ -28,7 +28,7 @@ moves the wall grains once the servo walls have been updated (translated by ``V 
 rotating wall, turned about its axis by exactly ``Omega dt``). The two half kicks stay separate
 additions, so a trajectory does not depend on where chunks end.
 
-Everything runs over ``N_CHUNKS`` fixed grain ranges (``prange``), deterministic for any thread
+Everything runs over the run's fixed number of grain ranges, its work chunks (``prange``), deterministic for any thread
 count. Guard flags: 1 a speed ``|v| dt`` above half the skin or a non-finite value (energy
 blow-up / NaN), 2 a grain outside the domain on a non-periodic axis.
 """
@@ -39,7 +39,7 @@ from micromacro.dem.space import outside, wgeom
 from micromacro.dem.walls import CYLINDER, cylinder_gap, cylinder_wall_force, flat_wall_force
 from micromacro.dem.contacts import as_tuples
 from micromacro.dem.flags import HOT
-from micromacro.kernels import FASTMATH, N_CHUNKS, jit
+from micromacro.kernels import FASTMATH, jit
 
 FLAG_BLOWUP = 1
 FLAG_OUTSIDE = 2
@@ -154,17 +154,18 @@ def _turn_free(ps, dt):
 @jit(**HOT)
 def _first_chunk(c, ps, grav, dt, w, lim2, flags, dmax):
     n = ps.x.shape[0]
-    bad, m = _drift_range(ps, grav, dt, w, lim2, (c * n) // N_CHUNKS, ((c + 1) * n) // N_CHUNKS)
+    k = flags.shape[0]
+    bad, m = _drift_range(ps, grav, dt, w, lim2, (c * n) // k, ((c + 1) * n) // k)
     flags[c] = bad
     dmax[c] = m
 
 
 @jit(fastmath=FASTMATH, parallel=True)
 def first_half(ps, box, ws, grav, dt, off, flags, dmax):
-    """Kick + drift of all grains; ``flags``, ``dmax`` [N_CHUNKS] out (guard flag, max |disp|^2)."""
+    """Kick + drift of all grains; ``flags``, ``dmax`` [chunks] out (guard flag, max |disp|^2)."""
     vlim = 0.5 * box.geo[2] / dt
     w = wgeom(box, off)
-    for c in prange(N_CHUNKS):
+    for c in prange(flags.shape[0]):
         _first_chunk(c, ps, grav, dt, w, vlim * vlim, flags, dmax)
     if ps.th.shape[1] > 0:
         _turn_free(ps, dt)
@@ -176,7 +177,7 @@ def first_half_serial(ps, box, ws, grav, dt, off, flags, dmax):
     """:func:`first_half` on the calling thread (same chunks, same bytes)."""
     vlim = 0.5 * box.geo[2] / dt
     w = wgeom(box, off)
-    for c in range(N_CHUNKS):
+    for c in range(flags.shape[0]):
         _first_chunk(c, ps, grav, dt, w, vlim * vlim, flags, dmax)
     if ps.th.shape[1] > 0:
         _turn_free(ps, dt)
@@ -276,8 +277,9 @@ def glued_members(ps, ws):
 @jit(**HOT)
 def _finish_chunk(c, ps, fl, ws, grav, dt, fbuf, tbuf, model, par, record, ovf, advance, w, lim2, mo, flags, dmax):
     n = ps.x.shape[0]
-    i0 = (c * n) // N_CHUNKS
-    i1 = ((c + 1) * n) // N_CHUNKS
+    k = flags.shape[0]
+    i0 = (c * n) // k
+    i1 = ((c + 1) * n) // k
     ovf[c] = _finish_range(c, i0, i1, ps, fl, ws, grav, 0.5 * dt, fbuf, tbuf, model, par, dt, record, mo)
     if advance:
         bad, m = _drift_range(ps, grav, dt, w, lim2, i0, i1)
@@ -292,14 +294,14 @@ def _finish_chunk(c, ps, fl, ws, grav, dt, fbuf, tbuf, model, par, record, ovf, 
 def finish_step(ps, fl, ws, box, grav, dt, fbuf, tbuf, model, par, record, ovf, advance, off, flags, dmax):
     """Merge forces, add flat walls, second half kick; then, if ``advance``, kick + drift of the free grains.
 
-    ``ovf`` [N_CHUNKS] out: largest excess overlap ``delta - max_overlap 2 r`` of flat-wall
+    ``ovf`` [chunks] out: largest excess overlap ``delta - max_overlap 2 r`` of flat-wall
     contacts; ``flags``, ``dmax`` as :func:`first_half` (free grains only); ``off`` is the
     Lees–Edwards shift at the time reached by the drift. With ``dt = 0`` nothing moves (forces
     only).
     """
     vlim = 0.5 * box.geo[2] / dt if dt > 0 else np.inf
     w = wgeom(box, off)
-    for c in prange(N_CHUNKS):
+    for c in prange(flags.shape[0]):
         _finish_chunk(c, ps, fl, ws, grav, dt, fbuf, tbuf, model, par, record, ovf, advance, w, vlim * vlim,
                       box.geo[3], flags, dmax)
     if advance and ps.th.shape[1] > 0:
@@ -311,7 +313,7 @@ def finish_step_serial(ps, fl, ws, box, grav, dt, fbuf, tbuf, model, par, record
     """:func:`finish_step` on the calling thread (same chunks, same bytes)."""
     vlim = 0.5 * box.geo[2] / dt if dt > 0 else np.inf
     w = wgeom(box, off)
-    for c in range(N_CHUNKS):
+    for c in range(flags.shape[0]):
         _finish_chunk(c, ps, fl, ws, grav, dt, fbuf, tbuf, model, par, record, ovf, advance, w, vlim * vlim,
                       box.geo[3], flags, dmax)
     if advance and ps.th.shape[1] > 0:
@@ -406,7 +408,7 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
         i = np.uint64(i_)
         f0 = 0.0
         f1 = 0.0
-        for cc in range(N_CHUNKS):
+        for cc in range(fbuf.shape[0]):
             f0 += fbuf[cc, i, 0]
             f1 += fbuf[cc, i, 1]
             fbuf[cc, i, 0] = 0.0
@@ -415,20 +417,20 @@ def _finish_range(c, i0, i1, ps, fl, ws, grav, hdt, fbuf, tbuf, model, par, dt, 
         f[i, 1] = f1
         if dim == 3:
             f2 = 0.0
-            for cc in range(N_CHUNKS):
+            for cc in range(fbuf.shape[0]):
                 f2 += fbuf[cc, i, 2]
                 fbuf[cc, i, 2] = 0.0
             f[i, 2] = f2
         if dr >= 1:
             t0 = 0.0
-            for cc in range(N_CHUNKS):
+            for cc in range(fbuf.shape[0]):
                 t0 += tbuf[cc, i, 0]
                 tbuf[cc, i, 0] = 0.0
             tq[i, 0] = t0
             if dr == 3:
                 t1 = 0.0
                 t2 = 0.0
-                for cc in range(N_CHUNKS):
+                for cc in range(fbuf.shape[0]):
                     t1 += tbuf[cc, i, 1]
                     t2 += tbuf[cc, i, 2]
                     tbuf[cc, i, 1] = 0.0

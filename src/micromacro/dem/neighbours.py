@@ -28,13 +28,13 @@ import numpy as np
 
 from micromacro.dem.space import (G_RIN, G_WEDGE, geom, image_k, le_offset, rot_k, rot_z, seam_distances, wedge_cs,
                                   wedge_turn, wgeom, wrap)
-from micromacro.kernels import N_CHUNKS, jit
+from micromacro.kernels import jit
 
 #: Neighbour-list arrays. ``start`` int64[n+1], ``j`` int32[cap], ``sh`` int8[cap, 3] the image of j
 #: seen from i (periods added along x, y, z; the y period also shifts x by the Lees–Edwards
 #: offset), fixed between builds because positions are wrapped only at a build; ``hist`` [cap, hd] tangential
 #: springs, ``pf`` [cap, dim] pair forces recorded at the last step of a chunk, ``chunk``
-#: int64[N_CHUNKS+1] grain ranges of the force-loop chunks; grid ``nc`` int64[3], ``cs``
+#: int64[chunks+1] grain ranges of the force-loop chunks; grid ``nc`` int64[3], ``cs``
 #: float64[3] cell sizes; ``cell_start`` int64[ncell+1], ``cell_of`` int64[n]; ``perm``/``inv``
 #: int64[n] scratch; carry buffers ``c_start`` int64[n+1], ``c_partner`` int32[cap],
 #: ``c_hist`` [cap, hd]; ``info`` int64[4] = (pairs, builds, needed, 1 if a grain was closer to the
@@ -69,12 +69,12 @@ def grid_for(box, r_max, skin):
     return nc, cs
 
 
-def allocate(n, dim, hd, cap, nc, cs):
-    """Fresh :data:`NList` with capacity ``cap`` pairs."""
+def allocate(n, dim, hd, cap, nc, cs, chunks):
+    """Fresh :data:`NList` with capacity ``cap`` pairs, its pairs split into ``chunks`` work chunks."""
     cap = int(max(cap, 16))
     return NList(np.zeros(n + 1, np.int64), np.zeros(cap, np.int32), np.zeros((cap, 3), np.int8), np.zeros((cap, hd)),
                  np.zeros((cap, dim)),
-                 np.zeros(N_CHUNKS + 1, np.int64), nc, cs, np.zeros(int(np.prod(nc)) + 1, np.int64),
+                 np.zeros(chunks + 1, np.int64), nc, cs, np.zeros(int(np.prod(nc)) + 1, np.int64),
                  np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n + 1, np.int64),
                  np.zeros(cap, np.int32), np.zeros((cap, hd)), np.zeros(4, np.int64), np.zeros(3), np.zeros((n, 3)),
                  np.zeros(n, np.int64))
@@ -496,12 +496,13 @@ def build_list(ps, nl, box):
                 for d in range(hd):
                     nl.hist[p, d] = 0.0
     # chunks of equal pair counts
+    chunks = nl.chunk.shape[0] - 1
     nl.chunk[0] = 0
     i = 0
-    for c in range(1, N_CHUNKS):
-        target = (cnt * c) // N_CHUNKS
+    for c in range(1, chunks):
+        target = (cnt * c) // chunks
         while i < n and nl.start[i] < target:
             i += 1
         nl.chunk[c] = i
-    nl.chunk[N_CHUNKS] = n
+    nl.chunk[chunks] = n
     return cnt

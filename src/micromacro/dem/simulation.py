@@ -26,6 +26,7 @@ from micromacro.dem.measure import (M_EEL, M_KE, M_KEF, M_NC, M_NFC, M_NSS, M_NV
 from micromacro.dem.polygons import N_Q, Q_D, Q_NX, Q_NY, Q_PX, Q_PY
 from micromacro.dem.neighbours import allocate, build_list, grid_for, regrow
 from micromacro.dem.space import Box, Wedge
+from micromacro.kernels import work_chunks
 from micromacro.dem.state import Particles, PState, orientations
 from micromacro.io.snapshot import Contacts, Snapshot
 
@@ -100,6 +101,11 @@ class Simulation:
         apart in y, so the affine flow moves them by at most ``|le_rate| Delta t r_c`` relative to
         each other -- also across the sheared boundary. It rebuilds ~10x less often in steady
         shear.
+    cylinder_walls : sequence of CylinderWall
+    chunks : int, optional
+        Work chunks of the parallel kernels (default :func:`micromacro.kernels.work_chunks`, 2): the
+        run uses at most this many threads, and its bytes depend on ``chunks`` only, never on the
+        threads it is given.
 
     Attributes
     ----------
@@ -111,14 +117,14 @@ class Simulation:
     """
 
     def __init__(self, particles, box, model, walls=(), flat_walls=(), gravity=None, n_c=50, dt=None, skin=0.2,
-                 max_overlap=0.1, measure_kinetic=True, rebuild_rule="affine", cylinder_walls=()):
+                 max_overlap=0.1, measure_kinetic=True, rebuild_rule="affine", cylinder_walls=(), chunks=None):
         self._configure(particles, box, model, walls, flat_walls, gravity, n_c, dt, skin, max_overlap, measure_kinetic,
-                        rebuild_rule, cylinder_walls)
+                        rebuild_rule, cylinder_walls, chunks)
         self._initial_build()
 
     # ------------------------------------------------------------------ setup
     def _configure(self, p, box, model, walls, flat_walls, gravity, n_c, dt, skin, max_overlap, measure_kinetic,
-                   rebuild_rule="affine", cylinder_walls=()):
+                   rebuild_rule="affine", cylinder_walls=(), chunks=None):
         if not isinstance(p, Particles) or not isinstance(box, Box) or not isinstance(model, ContactModel):
             raise TypeError("Simulation(particles: Particles, box: Box, model: ContactModel, ...)")
         n, dim = p.x.shape
@@ -175,8 +181,11 @@ class Simulation:
                           p.group.astype(np.int32).copy(), np.arange(n, dtype=np.int64),
                           *((v0.copy(), om0.copy()) if model.dashpot_velocity == "predicted"
                             else (np.zeros((0, dim)), np.zeros((0, dr)))), orientations(p.theta))
-        self._ws = wall_arrays(self.walls, dim, p.mass, p.group, self.dt)
-        self._fl = flat_arrays(self.flat_walls, dim, n, hd, self.cylinder_walls)
+        self.chunks = work_chunks() if chunks is None else int(chunks)
+        if not 1 <= self.chunks <= 256:
+            raise ValueError(f"chunks must lie in [1, 256], got {chunks}")
+        self._ws = wall_arrays(self.walls, dim, p.mass, p.group, self.dt, self.chunks)
+        self._fl = flat_arrays(self.flat_walls, dim, n, hd, self.cylinder_walls, self.chunks)
         g = np.zeros(dim) if gravity is None else np.asarray(gravity, dtype=np.float64).reshape(dim).copy()
         self.gravity = g
         self._mdl = Model(model.ids(), model.params(m_mean), g, self.sides)
@@ -184,8 +193,8 @@ class Simulation:
         rc = 2 * p.radius.mean() + self.skin
         vol_rc = np.pi * rc**2 if dim == 2 else 4.0 / 3.0 * np.pi * rc**3
         cap = int(1.3 * 0.5 * n * (n / box.volume) * vol_rc) + 64
-        self._nl = allocate(n, dim, hd, cap, nc, cs)
-        self._bufs = allocate_bufs(n, dim, dr)
+        self._nl = allocate(n, dim, hd, cap, nc, cs, self.chunks)
+        self._bufs = allocate_bufs(n, dim, dr, self.chunks)
         self._clock = np.array([0.0, self.dt])
         self._ctr = np.zeros(4, np.int64)
         self.n, self.dim = n, dim
@@ -690,7 +699,6 @@ class Simulation:
             out = np.empty_like(a)
             out[order] = a
             return out
-        rot = bool(s["rotation"])
         inertia = np.where(s["ps_invI"] > 0, 1.0 / np.where(s["ps_invI"] > 0, s["ps_invI"], 1.0), 0.0)
         p = Particles(ext(s["ps_x"]), ext(s["ps_v"]), ext(s["ps_om"]), ext(s["ps_radius"]), ext(s["ps_mass"]),
                       ext(inertia), ext(s["ps_group"]).astype(np.int32), ext(np.asarray(s["ps_th"]))[:, :1], int(s["sides"]))
@@ -713,7 +721,7 @@ class Simulation:
         grav = np.asarray(s["gravity"])
         self._configure(p, box, model, walls, flats, grav, float(s["n_c"]), float(s["dt"]), float(s["skin"]),
                         float(s["max_overlap"]), bool(s["measure_kinetic"]), _text(s.get("rebuild_rule", "affine")),
-                        cyls)
+                        cyls, len(s["nl_chunk"]) - 1)
         if "box_le_speed" in s:  # a box strained by scale_box keeps its image speed exactly
             self._boxp.geo[1] = float(s["box_le_speed"])
         for f in _PS_FIELDS:

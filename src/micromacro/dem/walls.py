@@ -41,11 +41,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from micromacro.dem.contacts import law_2d, law_3d
-from micromacro.kernels import FASTMATH, N_CHUNKS, jit
+from micromacro.kernels import FASTMATH, jit
 
 #: Rigid walls: ``vel``, ``disp``, ``force`` [nw, dim] (velocity, displacement since start,
 #: contact force on the wall); ``axis`` int64[nw] (servo axis or -1); ``sp`` [nw, 3] (servo_force,
-#: servo_mass, servo_damping); ``part`` [N_CHUNKS, nw, dim] per-chunk partial force sums;
+#: servo_mass, servo_damping); ``part`` [chunks, nw, dim] per-chunk partial force sums;
 #: ``members`` int64[n_glued] internal indices of all glued grains (refreshed at every sort);
 #: ``spin`` [nw, 3] (Omega, cos(Omega dt), sin(Omega dt)); ``center`` [nw, 3] the rotation centre at
 #: the start (now ``center + disp``); ``angle`` [nw] the angle turned since the start.
@@ -56,8 +56,8 @@ WallS = namedtuple("WallS", "vel disp force axis sp part members spin center ang
 #: ``omega`` [na] (cylinder's angular velocity about z); ``hist`` [na, n, hd] per-grain tangential
 #: spring; ``force`` [na, dim] force of the grains on the wall; ``torque`` [na, 1] their torque on it
 #: about the z axis (cylinders; 0 for planes); ``pf`` [na, n, dim] recorded per-grain force (by
-#: grain on wall, at the last step of a chunk); ``part`` [N_CHUNKS, na, dim], ``tpart``
-#: [N_CHUNKS, na, 1] partial sums.
+#: grain on wall, at the last step of a chunk); ``part`` [chunks, na, dim], ``tpart``
+#: [chunks, na, 1] partial sums.
 FlatS = namedtuple("FlatS", "kind axis pos side omega hist force torque pf part tpart")
 FLAT, CYLINDER = 0, 1
 
@@ -125,8 +125,9 @@ class CylinderWall:
     omega: float = 0.0
 
 
-def wall_arrays(walls, dim, mass, group, dt):
-    """Kernel arrays :data:`WallS` of the rigid walls (``mass``, ``group`` external order; ``dt`` the step)."""
+def wall_arrays(walls, dim, mass, group, dt, chunks):
+    """Kernel arrays :data:`WallS` of the rigid walls (``mass``, ``group`` external order; ``dt`` the step;
+    partial sums per work chunk)."""
     nw = len(walls)
     vel = np.zeros((nw, dim))
     axis = np.full(nw, -1, np.int64)
@@ -159,7 +160,7 @@ def wall_arrays(walls, dim, mass, group, dt):
     if np.any(group >= nw):
         raise ValueError("a grain is glued to a wall that is not declared")
     members = np.nonzero(group >= 0)[0].astype(np.int64)
-    return WallS(vel, np.zeros((nw, dim)), np.zeros((nw, dim)), axis, sp, np.zeros((N_CHUNKS, nw, dim)), members,
+    return WallS(vel, np.zeros((nw, dim)), np.zeros((nw, dim)), axis, sp, np.zeros((chunks, nw, dim)), members,
                  spin, center, np.zeros(nw))
 
 
@@ -171,7 +172,7 @@ def spin_row(omega, dt):
     return np.array([omega, np.cos(omega * dt), np.sin(omega * dt)])
 
 
-def flat_arrays(flat_walls, dim, n, hd, cylinder_walls=()):
+def flat_arrays(flat_walls, dim, n, hd, cylinder_walls, chunks):
     """Kernel arrays :data:`FlatS` of the analytic walls: the flat ones, then the cylinders."""
     nf, nc = len(flat_walls), len(cylinder_walls)
     axis = np.array([w.axis for w in flat_walls] + [2] * nc, np.int64)
@@ -189,7 +190,7 @@ def flat_arrays(flat_walls, dim, n, hd, cylinder_walls=()):
     kind = np.array([FLAT] * nf + [CYLINDER] * nc, np.int64)
     na = nf + nc
     return FlatS(kind, axis, pos, side, omega, np.zeros((na, n, hd)), np.zeros((na, dim)), np.zeros((na, 1)),
-                 np.zeros((na, n, dim)), np.zeros((N_CHUNKS, na, dim)), np.zeros((N_CHUNKS, na, 1)))
+                 np.zeros((na, n, dim)), np.zeros((chunks, na, dim)), np.zeros((chunks, na, 1)))
 
 
 # --- kernels --------------------------------------------------------------------------------

@@ -13,6 +13,7 @@ from ..analysis.fitting import fit_table
 from ..io import runfile
 from ..io.atomic import atomic_h5, atomic_path, write_json
 from ..io.provenance import attach, provenance
+from ..kernels import chunks_of_runs
 from ..progress import get_logger
 from ..runner import clear_checkpoint, write_run
 from ..scenes import SCENES
@@ -59,8 +60,9 @@ def run(inputs, outputs, params, wildcards, log=None, threads=1):
     if params["run"].get("start") is not None:
         logger.info("continued from the end state (t = %.4g s) of run %s", start.t, params["run"]["start"])
     checkpoint = outputs["run"] + ".ckpt.h5"
-    sim, series, snapshots, wall, cpu, stats = spec.hook("shear")(params["scene"], params["run"], start, logger,
-                                                                  checkpoint)
+    with chunks_of_runs(params["chunks"]):  # the config's work split: the bytes do not depend on the threads
+        sim, series, snapshots, wall, cpu, stats = spec.hook("shear")(params["scene"], params["run"], start, logger,
+                                                                      checkpoint)
     write_run(outputs["run"], provenance(params, **stats), start, series, snapshots)
     clear_checkpoint(checkpoint)
     perf(outputs["perf"], f"{spec.name} {wildcards['run']}", wall, sim.step, sim.n, threads, cpu=cpu)
