@@ -21,6 +21,13 @@ N_CHUNKS = 2  # default work split of parallel kernels: same bytes for any NUMBA
 _work_chunks = [N_CHUNKS]
 
 
+def checked_chunks(k):
+    """``k`` as a number of work chunks: an integer in [1, 256], else ValueError."""
+    if not (int(k) == k and 1 <= k <= 256):
+        raise ValueError(f"work chunks must be an integer in [1, 256], got {k!r}")
+    return int(k)
+
+
 def work_chunks():
     """The number of work chunks a :class:`~micromacro.dem.Simulation` gets when it names none: a run uses at
     most this many threads, and its bytes depend on it (never on the threads it is given)."""
@@ -32,9 +39,7 @@ class chunks_of_runs:
     config's ``work_chunks``); the default :data:`N_CHUNKS` outside."""
 
     def __init__(self, k):
-        if not (int(k) == k and 1 <= k <= 256):
-            raise ValueError(f"work chunks must be an integer in [1, 256], got {k!r}")
-        self.k = int(k)
+        self.k = checked_chunks(k)
 
     def __enter__(self):
         _work_chunks.append(self.k)

@@ -54,7 +54,7 @@ def test_split_bottom_spheres_are_a_3d_material(smoke):
     assert m.dim == 3 and not m.frictional and m.kn == smoke["split_bottom"]["contact"]["kn"]
     assert m.d == pytest.approx(smoke["split_bottom"]["grains"]["diameter"])
     assert m.pressure(1e-2) == pytest.approx(1e-2 * m.kn / m.d) and m.modulus == pytest.approx(m.kn / m.d)
-    assert m.solid_volume([1.0, 2.0]) == pytest.approx(4 * np.pi / 3 * 9.0)
+    assert an.solid_volume([1.0, 2.0], m.dim) == pytest.approx(4 * np.pi / 3 * 9.0)
     cfg = load("config/smoke.yaml", {"rheometer": {"materials": {"spheres_mu": {
         "scene": "split_bottom", "contact": {"mu": 0.01}, "pressures": [1e-2], "inertial_numbers": [0.3]}},
         "probes": {"variants": {}}}})

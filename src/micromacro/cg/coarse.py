@@ -48,7 +48,7 @@ import numpy as np
 
 from micromacro.cg import kernels as K
 from micromacro.cg.fields import Fields, complete, sample, velocity
-from micromacro.dem.shapes import polygon_area
+from micromacro.dem.shapes import measure
 from micromacro.io.snapshot import Snapshot
 
 AXES = "xyz"
@@ -103,11 +103,8 @@ def _deposited(snap, include_walls):
 
 def _particle_volume(snap):
     """Area (2D: disks, or regular polygons where ``snap.extra`` has ``sides``) or volume (3D) of each grain."""
-    r = snap.radius
     sides = int(snap.extra.get("sides", 0)) if snap.dim == 2 else 0
-    if sides:
-        return polygon_area(r, sides)
-    return np.pi * r**2 if snap.dim == 2 else 4.0 / 3.0 * np.pi * r**3
+    return measure(snap.radius, snap.dim, sides)
 
 
 def _segments(snap, dep):

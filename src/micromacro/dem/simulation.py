@@ -26,7 +26,7 @@ from micromacro.dem.measure import (M_EEL, M_KE, M_KEF, M_NC, M_NFC, M_NSS, M_NV
 from micromacro.dem.polygons import N_Q, Q_D, Q_NX, Q_NY, Q_PX, Q_PY
 from micromacro.dem.neighbours import allocate, build_list, grid_for, regrow
 from micromacro.dem.space import Box, Wedge
-from micromacro.kernels import work_chunks
+from micromacro.kernels import checked_chunks, work_chunks
 from micromacro.dem.state import Particles, PState, orientations
 from micromacro.io.snapshot import Contacts, Snapshot
 
@@ -181,11 +181,9 @@ class Simulation:
                           p.group.astype(np.int32).copy(), np.arange(n, dtype=np.int64),
                           *((v0.copy(), om0.copy()) if model.dashpot_velocity == "predicted"
                             else (np.zeros((0, dim)), np.zeros((0, dr)))), orientations(p.theta))
-        self.chunks = work_chunks() if chunks is None else int(chunks)
-        if not 1 <= self.chunks <= 256:
-            raise ValueError(f"chunks must lie in [1, 256], got {chunks}")
-        self._ws = wall_arrays(self.walls, dim, p.mass, p.group, self.dt, self.chunks)
-        self._fl = flat_arrays(self.flat_walls, dim, n, hd, self.cylinder_walls, self.chunks)
+        chunks = work_chunks() if chunks is None else checked_chunks(chunks)
+        self._ws = wall_arrays(self.walls, dim, p.mass, p.group, self.dt, chunks)
+        self._fl = flat_arrays(self.flat_walls, dim, n, hd, self.cylinder_walls, chunks)
         g = np.zeros(dim) if gravity is None else np.asarray(gravity, dtype=np.float64).reshape(dim).copy()
         self.gravity = g
         self._mdl = Model(model.ids(), model.params(m_mean), g, self.sides)
@@ -193,13 +191,18 @@ class Simulation:
         rc = 2 * p.radius.mean() + self.skin
         vol_rc = np.pi * rc**2 if dim == 2 else 4.0 / 3.0 * np.pi * rc**3
         cap = int(1.3 * 0.5 * n * (n / box.volume) * vol_rc) + 64
-        self._nl = allocate(n, dim, hd, cap, nc, cs, self.chunks)
-        self._bufs = allocate_bufs(n, dim, dr, self.chunks)
+        self._nl = allocate(n, dim, hd, cap, nc, cs, chunks)
+        self._bufs = allocate_bufs(n, dim, dr, chunks)
         self._clock = np.array([0.0, self.dt])
         self._ctr = np.zeros(4, np.int64)
         self.n, self.dim = n, dim
         self.parallel = None  # None: automatic (see _parallel); True / False to force
         self._auto_par, self._auto_left = None, 0
+
+    @property
+    def chunks(self):
+        """The run's number of work chunks (the neighbour list's split)."""
+        return self._nl.chunk.shape[0] - 1
 
     def _into_wedge(self, wedge, x, v, om):
         """Check a wedge scene and turn grains given within one turn of the sector into it."""

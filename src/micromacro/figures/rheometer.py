@@ -11,7 +11,7 @@ from matplotlib.ticker import NullFormatter
 from ..fits.models import get_law
 from ..io.artifact import read_json
 from ..papers.seed000 import LAWS as PAPER_LAWS
-from ..papers.seed000 import SCENE_COLUMNS, error_of, nearest_level, paper_spheres, scene_state
+from ..papers.seed000 import SCENE_COLUMNS, error_of, grid_levels, nearest_level, paper_spheres, scene_state
 from ..scenes.rheometer.analysis import grid_rows, without_probes
 from .style import fit_label, fit_linestyle, new_figure, note_unreliable, save
 
@@ -157,7 +157,7 @@ def consistency(table, fits, scenes, out, cfg=None):
     for col, (name, path) in enumerate(zip(names, scenes)):
         scene = pd.read_csv(path)
         inertial, pstar = scene_state(name, scene, cfg)
-        level = nearest_level(table, name, float(np.median(pstar)))
+        level = nearest_level(grid_levels(table, name), float(np.median(pstar)))
         for row, quantity in enumerate(quantities):
             ax = axes[row, col]
             column = SCENE_COLUMNS[name].get(quantity)

@@ -203,19 +203,14 @@ def _arms(snap):
     return np.stack([starts, ends], 1), np.concatenate([np.arange(len(c)), pair])
 
 
-def rattlers_of(snap):
-    """Free grains with no contact at all (bool [n]; :func:`micromacro.micro.rattlers`, rule ``no_contact``)."""
-    from ..micro import rattlers
-
-    return rattlers(snap, rule="no_contact") & (snap.group < 0)
-
-
 def draw_network(ax, snap, weighted):
     """Grains (walls yellow, rattlers light grey) and the contact network as red segments from the centres to
     the contact points (fig. 6), their widths proportional to the contact force where ``weighted`` (fig. 8)."""
     from matplotlib.collections import LineCollection
 
-    colours = np.where(snap.group >= 0, "#e8d44d", np.where(rattlers_of(snap), "0.8", "white"))
+    from ..micro import rattlers
+
+    colours = np.where(snap.group >= 0, "#e8d44d", np.where(rattlers(snap, rule="no_contact"), "0.8", "white"))
     draw_grains(ax, snap, list(colours))
     segments, contact = _arms(snap)
     if weighted:

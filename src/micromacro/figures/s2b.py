@@ -243,13 +243,14 @@ def fig06_contact_network(runs, out, disks=None):
     (seed 004 fig. 6; the pentagons' run nearest in log I where the grid stops short): rattlers light grey,
     red segments join the centres to the contact points."""
     from ..io import runfile
+    from ..micro import rattlers
 
     panels = ([(_nearest_run(disks, 0.1), "disks")] if disks else []) + [(_nearest_run(runs, 0.25), "pentagons")]
     fig, axes = new_figure(1, len(panels), width=3.0, height=3.4)
     for ax, (path, kind) in zip(axes[0], panels):
         snap = runfile.read_last_snapshot(path)
         s2.draw_network(ax, snap, weighted=False)
-        ax.set_title(f"{kind}, nominal $I$ = {s2._nominal(path):g}: rattlers {np.mean(s2.rattlers_of(snap)[snap.group < 0]):.0%}",
+        ax.set_title(f"{kind}, nominal $I$ = {s2._nominal(path):g}: rattlers {np.mean(rattlers(snap, rule='no_contact')[snap.group < 0]):.0%}",
                      fontsize=6)
     s2._title(fig, "S2b contact networks (seed 004 fig. 6): centre-to-contact segments red, rattlers grey")
     save(fig, out)

@@ -29,7 +29,8 @@ LAWS = {"mu_I": {"mu_s": 0.15, "mu_2": 0.42, "I0": 0.06}, "pstar0": 0.9,
 PAPER_MU_P = 0.01
 #: Seed 003 eq. 19: the exponent of the fabric's softness law.
 FDEV_BETA = 0.5
-#: Bounds of the sphere rows, fixed before the rheometer's spheres were run: μ₀ ± 0.02 (S3's μ_macro bound),
+#: Bounds of the sphere rows, fixed before the μ_p = 0.01 grid's results were seen (a first frictionless
+#: level had been run): μ₀ ± 0.02 (S3's μ_macro bound),
 #: μ_∞ ± 0.05 and I₀ ± 30 % (the extrapolated and cross-over ends of a fit over I ≤ 0.3), p*₀ ± 50 % (p* ≤ 0.1
 #: moves μ by at most a third, so p*₀ is loosely pinned), φ_c ± 0.01, I_φ and p_φ ± 30 %, β ± 0.15.
 SPHERE_BOUNDS = {"mu_s": (0.02, False), "mu_2": (0.05, False), "I0": (0.3, True), "pstar0": (0.5, True),
@@ -60,11 +61,11 @@ def stiffest_level(table, material):
     return levels[min(levels)]
 
 
-def nearest_level(table, material, pstar):
-    """The p* level of ``material`` nearest ``pstar`` in log p* (the stiffest where ``pstar`` is NaN)."""
+def nearest_level(levels, pstar):
+    """Of ``levels`` (:func:`grid_levels`), the one nearest ``pstar`` in log p* (the stiffest where ``pstar`` is
+    NaN)."""
     if not np.isfinite(pstar):
-        return stiffest_level(table, material)
-    levels = grid_levels(table, material)
+        return levels[min(levels)]
     return levels[min(levels, key=lambda p: abs(np.log(p / pstar)))]
 
 
@@ -108,10 +109,11 @@ def consistency(table, fits, scenes, cfg=None):
         name = Path(path).parent.name
         scene = pd.read_csv(path)
         inertial, pstar = scene_state(name, scene, cfg)
+        levels = grid_levels(rheo, name)
         for quantity, column in SCENE_COLUMNS[name].items():
             errors = error_of(scene, column)
             for k, (_, r) in enumerate(scene.iterrows()):
-                level = nearest_level(rheo, name, pstar[k])
+                level = nearest_level(levels, pstar[k])
                 value, err = interpolate(level, quantity, inertial[k])
                 diff, sig = r[column] - value, np.hypot(errors[k], err)
                 rows.append({"scene": name, "quantity": quantity, "I": inertial[k], "pstar_scene": pstar[k],

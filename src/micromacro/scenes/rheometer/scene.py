@@ -30,6 +30,7 @@ import numpy as np
 from ... import packing
 from ...dem import Box, ContactModel, Particles, Simulation
 from ...dem.barostat import Barostat
+from ...dem.shapes import measure
 from ...io.snapshot import Contacts, Snapshot
 from .analysis import solid_volume
 
@@ -91,10 +92,6 @@ class Material:
         """τ = d sqrt(ρ/p) (s): I = γ̇ τ."""
         return self.d * np.sqrt(self.density / self.pressure(pstar))
 
-    def solid_volume(self, radius):
-        """Σ π r² (2D, m² per unit thickness) or Σ 4π r³/3 (3D, m³): the grains' share of the box is φ."""
-        return solid_volume(radius, self.dim)
-
 
 def loose_start(material, n_grains, start_fraction, rng):
     """``n_grains`` grains at rest, placed at random without overlap (:func:`micromacro.packing.random_placement`)
@@ -107,10 +104,9 @@ def loose_start(material, n_grains, start_fraction, rng):
     length = np.full(dim, side)
     length[1] = volume / (start_fraction * side ** (dim - 1))
     x = packing.random_placement(rng, radius, length)
-    mass = material.density * (np.pi * radius**2 if dim == 2 else 4.0 * np.pi / 3.0 * radius**3)
     return Snapshot(t=0.0, x=x, v=np.zeros_like(x), omega=np.zeros((n_grains, 1 if dim == 2 else 3)), radius=radius,
-                    mass=mass, group=np.full(n_grains, -1, np.int32), contacts=Contacts.empty(dim),
-                    box_lo=np.zeros(dim), box_hi=length, periodic=np.ones(dim, bool))
+                    mass=material.density * measure(radius, dim), group=np.full(n_grains, -1, np.int32),
+                    contacts=Contacts.empty(dim), box_lo=np.zeros(dim), box_hi=length, periodic=np.ones(dim, bool))
 
 
 def shear_simulation(material, start, pstar, inertial, max_overlap, continued):
